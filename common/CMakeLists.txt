@@ -1,0 +1,18 @@
+# The library the chapters share.
+add_library(mc STATIC
+  stb.cpp
+  image.cpp
+  font.cpp
+  plot.cpp
+  cli.cpp
+  output.cpp
+)
+target_include_directories(mc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mc SYSTEM PRIVATE ${MCBOOK_STB_INCLUDE_DIR})
+target_link_libraries(mc PUBLIC glm::glm mcbook_flags)
+target_compile_definitions(mc PRIVATE MCBOOK_FONT="${MCBOOK_FONT}")
+
+# The chapter runner: doctest's implementation and the shared main logic.
+add_library(mc_chapter STATIC chapter.cpp)
+target_link_libraries(mc_chapter PUBLIC mc doctest::doctest)
+target_compile_definitions(mc_chapter PRIVATE MCBOOK_FIGURES_DIR="${MCBOOK_FIGURES_DIR}")

@@ -1,0 +1,50 @@
+#pragma once
+// What every chapter program shares: doctest for its assertions, and a main
+// that runs them, then draws the chapter's figures (GUIDE section 2).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <doctest/doctest.h>
+
+#include "cli.h"
+#include "image.h"
+#include "output.h"
+#include "rng.h"
+
+namespace mc {
+
+// Handed to a chapter's draw function: where to write, and with which seed.
+class ChapterRun {
+public:
+    explicit ChapterRun(Options options) : options_(std::move(options)) {}
+
+    const Options& options() const { return options_; }
+    int threads() const { return options_.threads; }
+    // Stream `stream` of the run's seed: each figure draws from its own.
+    Pcg32 rng(std::uint64_t stream) const { return Pcg32(options_.seed, stream); }
+
+    void save_png(const Image& image, std::string_view filename);
+    bool wants_data() const { return options_.data_dir.has_value(); }
+    void save_csv(const CsvWriter& csv, std::string_view filename);  // only with --data
+
+    const std::vector<std::filesystem::path>& written() const { return written_; }
+
+private:
+    Options options_;
+    std::vector<std::filesystem::path> written_;
+};
+
+struct Chapter {
+    std::string_view id;     // "ch00"
+    std::string_view title;  // "The rendering integral"
+    void (*draw)(ChapterRun&);
+};
+
+// The whole of a chapter's main: parse the flags, run the doctest cases
+// (a failure gives a non-zero exit), draw the figures, say what was written.
+int run_chapter(int argc, char** argv, const Chapter& chapter);
+
+}  // namespace mc

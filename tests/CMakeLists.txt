@@ -1,0 +1,75 @@
+# Unit tests of common/, the book checker, and the command-line and figure tests.
+
+# --- unit tests of common/ ---------------------------------------------------
+add_executable(common_tests
+  test_main.cpp
+  test_rng.cpp
+  test_stats.cpp
+  test_image.cpp
+  test_cli.cpp
+  test_plot.cpp
+  test_scene.cpp
+  test_book.cpp
+)
+target_link_libraries(common_tests PRIVATE mc book doctest::doctest)
+target_include_directories(common_tests SYSTEM PRIVATE ${MCBOOK_STB_INCLUDE_DIR})
+mcbook_add_doctests(common_tests LABEL common)
+
+# --- the book: listings in sync with the sources, figures embedded -----------
+add_library(book STATIC book.cpp)
+target_include_directories(book PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(book PUBLIC mcbook_flags)
+add_executable(book_tool book_tool.cpp)
+target_link_libraries(book_tool PRIVATE book)
+add_test(NAME "book: listings and figures" COMMAND book_tool check "${CMAKE_SOURCE_DIR}")
+set_tests_properties("book: listings and figures" PROPERTIES LABELS book)
+add_custom_target(update-book
+  COMMAND book_tool update "${CMAKE_SOURCE_DIR}"
+  COMMENT "Rewriting the listings in book.md from the sources"
+  VERBATIM)
+
+# --- figures/ is what the code draws today -----------------------------------
+add_executable(figure_diff figure_diff.cpp)
+target_include_directories(figure_diff SYSTEM PRIVATE ${MCBOOK_STB_INCLUDE_DIR})
+target_link_libraries(figure_diff PRIVATE mcbook_flags)
+if(MCBOOK_FIGURE_TESTS)
+  foreach(chapter IN LISTS MCBOOK_CHAPTERS)
+    add_test(NAME "figures: ${chapter} is current"
+      COMMAND "${CMAKE_COMMAND}"
+        -D "CHAPTER=$<TARGET_FILE:${chapter}>"
+        -D "DIFF=$<TARGET_FILE:figure_diff>"
+        -D "OUT=${CMAKE_CURRENT_BINARY_DIR}/figures/${chapter}"
+        -D "FIGURES=${MCBOOK_FIGURES_DIR}"
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_figures.cmake")
+    set_tests_properties("figures: ${chapter} is current" PROPERTIES LABELS figures)
+  endforeach()
+endif()
+
+# --- bad input: one line on stderr, exit status 2, no file written -----------
+if(MCBOOK_CHAPTERS)
+  list(GET MCBOOK_CHAPTERS 0 cli_chapter)
+  set(cli_dir "${CMAKE_CURRENT_BINARY_DIR}/cli")
+  file(MAKE_DIRECTORY "${cli_dir}")
+  file(WRITE "${cli_dir}/a-file" "not a directory\n")
+  set(cases
+    "unknown flag|--no-such-flag"
+    "non-number seed|--seed|abc"
+    "negative thread count|--threads|-1"
+    "absurd thread count|--threads|100000"
+    "missing value|--seed"
+    "unwritable out directory|--out|${cli_dir}/a-file/figures"
+    "unwritable data directory|--data|${cli_dir}/a-file/data")
+  foreach(case IN LISTS cases)
+    string(REPLACE "|" ";" parts "${case}")
+    list(GET parts 0 what)
+    list(SUBLIST parts 1 -1 args)
+    string(REPLACE ";" "\\;" args "${args}")
+    add_test(NAME "cli: ${what} exits 2"
+      COMMAND "${CMAKE_COMMAND}"
+        -D "PROGRAM=$<TARGET_FILE:${cli_chapter}>"
+        -D "ARGS=${args}"
+        -D "WORKDIR=${cli_dir}/${what}"
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_usage_error.cmake")
+    set_tests_properties("cli: ${what} exits 2" PROPERTIES LABELS cli)
+  endforeach()
+endif()

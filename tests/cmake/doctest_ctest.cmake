@@ -1,0 +1,33 @@
+# Registers every doctest case of an executable as its own CTest test.
+#
+# mcbook_add_doctests(target LABEL label [EXTRA_ARGS args...])
+#
+# The cases are listed after each build; cases in TEST_SUITE("exercise") get
+# the label `exercise` as well. With MCBOOK_EXERCISES=ON the solutions are
+# stubs, so every exercise test is expected to fail (WILL_FAIL), and ctest
+# passes only when each of them does fail and every other test passes.
+set(MCBOOK_DISCOVER_SCRIPT "${CMAKE_CURRENT_LIST_DIR}/doctest_list.cmake")
+
+function(mcbook_add_doctests target)
+  cmake_parse_arguments(arg "" "LABEL" "EXTRA_ARGS" ${ARGN})
+  set(tests_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_tests.cmake")
+  set(include_file "${CMAKE_CURRENT_BINARY_DIR}/${target}_include.cmake")
+  add_custom_command(TARGET ${target} POST_BUILD
+    BYPRODUCTS "${tests_file}"
+    COMMAND "${CMAKE_COMMAND}"
+      -D "EXECUTABLE=$<TARGET_FILE:${target}>"
+      -D "OUTPUT=${tests_file}"
+      -D "LABEL=${arg_LABEL}"
+      -D "EXERCISES=${MCBOOK_EXERCISES}"
+      -D "EXTRA_ARGS=${arg_EXTRA_ARGS}"
+      -D "WORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}"
+      -P "${MCBOOK_DISCOVER_SCRIPT}"
+    VERBATIM)
+  file(WRITE "${include_file}"
+    "if(EXISTS \"${tests_file}\")\n"
+    "  include(\"${tests_file}\")\n"
+    "else()\n"
+    "  add_test(${target}_NOT_BUILT ${target}_NOT_BUILT)\n"
+    "endif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${include_file}")
+endfunction()

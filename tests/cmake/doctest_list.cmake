@@ -1,0 +1,43 @@
+# Run after a build: lists the doctest cases of EXECUTABLE and writes OUTPUT,
+# a CTest script with one test per case.
+function(list_cases suite_flag result)
+  execute_process(COMMAND "${EXECUTABLE}" --list-test-cases ${suite_flag} --no-version --no-intro
+    OUTPUT_VARIABLE output RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "cannot list the test cases of ${EXECUTABLE}: exit ${rc}\n${output}")
+  endif()
+  string(REPLACE "\n" ";" lines "${output}")
+  set(cases "")
+  foreach(line IN LISTS lines)
+    if(line STREQUAL "" OR line MATCHES "^=+$" OR line MATCHES "^\\[doctest\\]")
+      continue()
+    endif()
+    list(APPEND cases "${line}")
+  endforeach()
+  set(${result} "${cases}" PARENT_SCOPE)
+endfunction()
+
+list_cases("--test-suite-exclude=exercise" plain_cases)
+list_cases("--test-suite=exercise" exercise_cases)
+
+set(script "")
+foreach(kind plain exercise)
+  foreach(case IN LISTS ${kind}_cases)
+    if(case MATCHES "[,*?\\[\\]\\\\]")
+      message(FATAL_ERROR "test case name '${case}' has a character doctest filters treat specially")
+    endif()
+    set(name "${LABEL}: ${case}")
+    set(labels "${LABEL}")
+    set(will_fail FALSE)
+    if(kind STREQUAL "exercise")
+      list(APPEND labels exercise)
+      if(EXERCISES)
+        set(will_fail TRUE)
+      endif()
+    endif()
+    string(APPEND script
+      "add_test([==[${name}]==] [==[${EXECUTABLE}]==] [==[--test-case=${case}]==] --exit --no-intro --no-version ${EXTRA_ARGS})\n"
+      "set_tests_properties([==[${name}]==] PROPERTIES LABELS \"${labels}\" WILL_FAIL ${will_fail} WORKING_DIRECTORY [==[${WORKING_DIRECTORY}]==])\n")
+  endforeach()
+endforeach()
+file(WRITE "${OUTPUT}" "${script}")
