@@ -14,7 +14,10 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view b
 // Rows of comma-separated values with a header, written when save() is called.
 class CsvWriter {
 public:
-    explicit CsvWriter(std::string header) { text_ << header << '\n'; }
+    explicit CsvWriter(std::string header) {
+        text_.precision(10);
+        text_ << header << '\n';
+    }
 
     template <class... Values>
     void row(const Values&... values) {

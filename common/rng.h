@@ -32,17 +32,20 @@ struct Pcg32 {
 // ANCHOR_END: pcg32
 
 // ANCHOR: uniform
-// A float in [0,1) from 32 random bits. The product can round up to 1,
-// so it is clamped to the largest float below 1.
-inline float uniform_float(Pcg32& rng) {
-    return std::min(static_cast<float>(rng.next_u32()) * 0x1p-32f, 0x1.fffffep-1f);
+// A float in [0,1) from 32 random bits. The product rounds up to 1 for bits
+// near 2^32, so it is clamped to the largest float below 1.
+inline float unit_float(std::uint32_t bits) {
+    return std::min(static_cast<float>(bits) * 0x1p-32f, 0x1.fffffep-1f);
+}
+// A double in [0,1) from 64 random bits, likewise.
+inline double unit_double(std::uint64_t bits) {
+    return std::min(static_cast<double>(bits) * 0x1p-64, 0x1.fffffffffffffp-1);
 }
 
-// A double in [0,1) from 64 random bits.
+inline float uniform_float(Pcg32& rng) { return unit_float(rng.next_u32()); }
 inline double uniform_double(Pcg32& rng) {
-    const std::uint64_t hi = rng.next_u32();
-    const std::uint64_t bits = (hi << 32u) | rng.next_u32();
-    return std::min(static_cast<double>(bits) * 0x1p-64, 0x1.fffffffffffffp-1);
+    const std::uint64_t high = rng.next_u32();
+    return unit_double((high << 32u) | rng.next_u32());
 }
 // ANCHOR_END: uniform
 

@@ -9,6 +9,7 @@ add_executable(common_tests
   test_cli.cpp
   test_plot.cpp
   test_scene.cpp
+  test_sampling.cpp
   test_book.cpp
 )
 target_link_libraries(common_tests PRIVATE mc book doctest::doctest)

@@ -1,4 +1,252 @@
+// Chapter 0: the rendering integral.
+// E(x) = integral over the hemisphere of L_i(x, w) cos(theta) dw, at points of
+// a floor lit by a rectangular light past a blocker. No randomness yet: the
+// integral is computed by brute-force quadrature, to see what makes it hard.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
 #include "chapter.h"
-TEST_CASE("placeholder") { CHECK(1 == 1); }
-static void draw(mc::ChapterRun&) {}
-int main(int argc, char** argv) { return mc::run_chapter(argc, argv, {"ch00", "The rendering integral", draw}); }
+#include "plot.h"
+#include "scene.h"
+
+namespace {
+
+using mc::dvec3;
+
+// ANCHOR: nusselt
+// The unit disk maps onto the hemisphere above the floor: the direction whose
+// orthographic projection onto the floor is (a, b). A region's area in the
+// disk is its projected solid angle, the integral of cos(theta) dw (Nusselt's
+// analogue), so E(x) is the integral of L_i over the disk.
+dvec3 hemisphere_direction(double a, double b) {
+    return {a, b, std::sqrt(std::max(0.0, 1.0 - a * a - b * b))};
+}
+
+double integrand_on_disk(const mc::Scene& scene, const dvec3& x, double a, double b) {
+    if (a * a + b * b >= 1.0) return 0.0;
+    return mc::incident_radiance(scene, x, hemisphere_direction(a, b));
+}
+// ANCHOR_END: nusselt
+
+// ANCHOR: quadrature
+struct Quadrature {
+    double irradiance = 0.0;  // the midpoint-rule estimate of E(x)
+    double error_bound = 0.0; // L times the area of the cells an edge may cross
+    int lit = 0;              // cells whose direction reaches the light
+    int blocked = 0;          // cells whose direction meets the blocker first
+};
+
+// E(x) by the midpoint rule on an n x n grid over the disk's square [-1,1]^2.
+// Where a cell's corners and centre agree the rule is exact for this
+// piecewise-constant integrand; elsewhere it errs by at most L per unit area.
+// The slack of one cell per polygon corner covers a corner poking into a cell.
+Quadrature irradiance_by_quadrature(const mc::Scene& scene, const dvec3& x, int n) {
+    const double h = 2.0 / n;
+    Quadrature q;
+    int edge_cells = 8;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const double a = -1.0 + (i + 0.5) * h, b = -1.0 + (j + 0.5) * h;
+            const double centre = integrand_on_disk(scene, x, a, b);
+            q.irradiance += centre * h * h;
+            q.lit += centre > 0.0;
+            q.blocked += centre == 0.0 && a * a + b * b < 1.0 &&
+                         mc::hit_light(scene, {x, hemisphere_direction(a, b)}).has_value();
+            bool same = true;
+            for (const double da : {-0.5, 0.5})
+                for (const double db : {-0.5, 0.5})
+                    same = same && integrand_on_disk(scene, x, a + da * h, b + db * h) == centre;
+            edge_cells += !same;
+        }
+    q.error_bound = scene.radiance * edge_cells * h * h;
+    return q;
+}
+// ANCHOR_END: quadrature
+
+const mc::Scene scene = mc::shadow_scene();
+const dvec3 up(0.0, 0.0, 1.0);
+const dvec3 lit_point(-2.0, 0.3, 0.0);        // sees the whole light
+const dvec3 penumbra_point(-0.25, 0.55, 0.0);  // the blocker hides a corner of the light
+const dvec3 umbra_point(0.6, 0.0, 0.0);        // the blocker hides all of it
+
+double lambert(const dvec3& x) {
+    const auto light = mc::light_vertices(scene);
+    return mc::polygon_irradiance(light, x, up, scene.radiance);
+}
+
+// ANCHOR: tests
+TEST_CASE("unoccluded the quadrature agrees with lambert's formula") {
+    const Quadrature q = irradiance_by_quadrature(scene, lit_point, 1024);
+    const double exact = lambert(lit_point);
+    CHECK(q.blocked == 0);
+    CHECK(std::abs(q.irradiance - exact) <= q.error_bound);
+    CHECK(q.error_bound <= 0.05 * exact);  // and the bound is tight enough to mean something
+}
+
+TEST_CASE("at the penumbra point the integrand has lit and blocked directions") {
+    const Quadrature q = irradiance_by_quadrature(scene, penumbra_point, 1024);
+    CHECK(q.lit > 0);
+    CHECK(q.blocked > 0);
+    CHECK(q.irradiance - q.error_bound > 0.0);
+    CHECK(q.irradiance + q.error_bound < lambert(penumbra_point));
+}
+
+TEST_CASE("in the umbra every direction to the light is blocked") {
+    const Quadrature q = irradiance_by_quadrature(scene, umbra_point, 256);
+    CHECK(q.lit == 0);
+    CHECK(q.blocked > 0);
+    CHECK(q.irradiance == 0.0);
+}
+
+TEST_CASE("the disk's area is the irradiance of a uniform sky") {
+    // With L_i = 1 everywhere the integral of cos(theta) dw is pi.
+    const int n = 2000;
+    const double h = 2.0 / n;
+    double area = 0.0;
+    int edge_cells = 0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const double a = -1.0 + (i + 0.5) * h, b = -1.0 + (j + 0.5) * h;
+            area += (a * a + b * b < 1.0) * h * h;
+            const double r_in = std::hypot(std::abs(a) - h / 2, std::abs(b) - h / 2);
+            const double r_out = std::hypot(std::abs(a) + h / 2, std::abs(b) + h / 2);
+            edge_cells += r_in < 1.0 && r_out > 1.0;
+        }
+    CHECK(std::abs(area - std::numbers::pi) <= edge_cells * h * h);
+}
+// ANCHOR_END: tests
+
+// ANCHOR: exercise-spherical
+// Exercise 0.2: the same integral in spherical coordinates, where
+// dw = sin(theta) dtheta dphi: the midpoint rule on n_theta x n_phi cells.
+double irradiance_spherical(const mc::Scene& s, const dvec3& x, int n_theta, int n_phi) {
+#if MCBOOK_EXERCISES
+    (void)s, (void)x, (void)n_theta, (void)n_phi;
+    return 0.0;  // your code here
+#else
+    const double dtheta = 0.5 * std::numbers::pi / n_theta, dphi = 2.0 * std::numbers::pi / n_phi;
+    double sum = 0.0;
+    for (int i = 0; i < n_theta; ++i) {
+        const double theta = (i + 0.5) * dtheta;
+        for (int j = 0; j < n_phi; ++j) {
+            const double phi = (j + 0.5) * dphi;
+            const dvec3 w(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta));
+            sum += mc::incident_radiance(s, x, w) * std::cos(theta) * std::sin(theta);
+        }
+    }
+    return sum * dtheta * dphi;
+#endif
+}
+// ANCHOR_END: exercise-spherical
+
+TEST_SUITE("exercise") {
+    TEST_CASE("exercise 0.2 spherical quadrature agrees with lambert and the disk") {
+        const double exact = lambert(lit_point);
+        CHECK(std::abs(irradiance_spherical(scene, lit_point, 400, 1600) - exact) <= 0.01 * exact);
+        const Quadrature q = irradiance_by_quadrature(scene, penumbra_point, 1024);
+        const double e = irradiance_spherical(scene, penumbra_point, 400, 1600);
+        CHECK(std::abs(e - q.irradiance) <= 0.01 * q.irradiance + q.error_bound);
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The figure: the scene, and the integrand over the hemisphere at the
+// penumbra point.
+
+// Irradiance at x (normal n) from the light, by the midpoint rule over the
+// light's area: the area form of E(x) that chapter 7 will estimate by Monte Carlo.
+double irradiance_over_light(const dvec3& x, const dvec3& n, int k) {
+    const mc::Rectangle& l = scene.light;
+    const dvec3 nl = l.normal();
+    double sum = 0.0;
+    for (int i = 0; i < k; ++i)
+        for (int j = 0; j < k; ++j) {
+            const dvec3 y = l.point((i + 0.5) / k, (j + 0.5) / k);
+            const dvec3 d = y - x;
+            const double r2 = glm::dot(d, d);
+            const dvec3 w = d / std::sqrt(r2);
+            const double cos_x = glm::dot(n, w), cos_y = -glm::dot(nl, w);
+            if (cos_x > 0.0 && cos_y > 0.0 && mc::visible(scene, x, y)) sum += cos_x * cos_y / r2;
+        }
+    return scene.radiance * sum * l.area() / (k * k);
+}
+
+mc::Image render_scene(int width, int height) {
+    const mc::Camera camera = mc::look_at({1.2, -4.6, 2.7}, {0.35, 0.15, 0.35}, 38.0, double(width) / height);
+    const double exposure = 1.0 / (1.15 * lambert({0.0, 0.0, 0.0}));
+    mc::Image image(width, height);
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const mc::Hit hit = mc::first_hit(scene, camera.ray((x + 0.5) / width, (y + 0.5) / height));
+            float value = 0.0f;
+            if (hit.surface == mc::Surface::light) value = 1.0f;
+            else if (hit.surface == mc::Surface::floor) value = float(exposure * irradiance_over_light(hit.point, up, 16));
+            else if (hit.surface == mc::Surface::blocker) value = float(0.35 * exposure * irradiance_over_light(hit.point, hit.normal, 16));
+            image.at(x, y) = mc::Color(value);
+            if (hit.surface == mc::Surface::light) image.at(x, y) = mc::srgb8(255, 250, 225);
+        }
+    return image;
+}
+
+mc::Image integrand_image(int size, double& peak) {
+    mc::Image image(size, size, mc::palette::white);
+    peak = 0.0;
+    std::vector<double> values(size * size);
+    for (int y = 0; y < size; ++y)
+        for (int x = 0; x < size; ++x) {
+            const double a = -1.0 + 2.0 * (x + 0.5) / size, b = 1.0 - 2.0 * (y + 0.5) / size;
+            const double l = integrand_on_disk(scene, penumbra_point, a, b);
+            const double v = l * hemisphere_direction(a, b).z;  // L_i cos(theta)
+            values[y * size + x] = a * a + b * b < 1.0 ? v : -1.0;
+            peak = std::max(peak, v);
+        }
+    for (int i = 0; i < size * size; ++i)
+        if (values[i] >= 0.0) image.pixels[i] = mc::colormap_inferno(values[i] / peak);
+    return image;
+}
+
+void draw(mc::ChapterRun& run) {
+    mc::Canvas canvas(1500, 520);
+    canvas.text(20, 34, "The rendering integral at a point in the penumbra", 22);
+
+    // (a) The scene.
+    const mc::Image picture = render_scene(520, 390);
+    canvas.blit(picture, 20, 70);
+    canvas.text(20 + 260, 484, "(a) floor, light and blocker; x in the penumbra", 16, mc::palette::black,
+                mc::Align::center);
+
+    // (b) L_i cos(theta) over the hemisphere, as seen from x.
+    double peak = 0.0;
+    const int disk = 390;
+    const mc::Image hemisphere = integrand_image(disk, peak);
+    mc::Plot view(canvas, {560, 50, 1000, 500}, {-1, 1, "a = sin θ cos φ"}, {-1, 1, "b = sin θ sin φ"},
+                  "(b) L_i cos θ over the hemisphere at x");
+    view.image(hemisphere, -1, -1, 1, 1);
+    view.finish();
+
+    // (c) A slice through the integrand: it jumps at the light's edge and at the blocker's.
+    const double b0 = -0.15;
+    mc::Plot slice(canvas, {1030, 50, 1490, 500}, {-0.3, 0.5, "a, along b = -0.15"},
+                   {0.0, 1.1 * peak, "L_i cos θ"}, "(c) a discontinuous integrand");
+    slice.function([&](double a) { return integrand_on_disk(scene, penumbra_point, a, b0) * hemisphere_direction(a, b0).z; },
+                   {mc::palette::vermillion, 2.5, "L_i cos θ"}, -0.3, 0.5, 1600);
+    slice.finish(mc::Corner::top_left);
+    run.save_png(canvas.image(), "ch00_rendering_integral.png");
+
+    if (run.wants_data()) {
+        mc::CsvWriter csv("a,b,integrand");
+        for (int i = 0; i <= 800; ++i) {
+            const double a = -0.3 + 0.8 * i / 800.0;
+            csv.row(a, b0, integrand_on_disk(scene, penumbra_point, a, b0) * hemisphere_direction(a, b0).z);
+        }
+        run.save_csv(csv, "ch00_integrand_slice.csv");
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return mc::run_chapter(argc, argv, {"ch00", "The rendering integral", draw});
+}
