@@ -18,12 +18,8 @@ set(MCBOOK_FIGURES_DIR "${CMAKE_SOURCE_DIR}/figures")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
 # Warnings and sanitizers for the project's own code (not for dependencies).
-# Braced initialisers that leave out members with defaults, as in
-# Style{.color = c, .label = "x"}, are the book's idiom, so -Wextra's
-# missing-field-initializers is off.
 add_library(mcbook_flags INTERFACE)
-target_compile_options(mcbook_flags INTERFACE -Wall -Wextra -Wpedantic -Wno-missing-field-initializers
-  $<$<BOOL:${MCBOOK_WERROR}>:-Werror>)
+target_compile_options(mcbook_flags INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${MCBOOK_WERROR}>:-Werror>)
 if(MCBOOK_SANITIZE)
   target_compile_options(mcbook_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(mcbook_flags INTERFACE -fsanitize=address,undefined)

@@ -167,4 +167,32 @@ inline double polygon_irradiance(std::span<const dvec3> vertices, const dvec3& x
 }
 // ANCHOR_END: lambert
 
+// ANCHOR: shadowed-irradiance
+// The exact irradiance at a floor point x of the shadow scene, with the
+// blocker in the way. Seen from x, the blocker covers the part of the light
+// inside its silhouette projected onto the light's plane: an axis-aligned
+// rectangle, since light and blocker are parallel, axis-aligned squares. The
+// light minus that rectangle is at most four rectangles, and Lambert's formula
+// applies to each: irradiance adds over disjoint pieces of the light.
+inline double shadowed_irradiance(const Scene& scene, const dvec3& x) {
+    const dvec3 l0 = glm::min(scene.light.point(0, 0), scene.light.point(1, 1));
+    const dvec3 l1 = glm::max(scene.light.point(0, 0), scene.light.point(1, 1));
+    const dvec3 b0 = glm::min(scene.blocker.point(0, 0), scene.blocker.point(1, 1));
+    const dvec3 b1 = glm::max(scene.blocker.point(0, 0), scene.blocker.point(1, 1));
+    const double scale = (l0.z - x.z) / (b0.z - x.z);  // blocker plane -> light plane, seen from x
+    // The hidden part of the light, clamped to it (empty when o0 >= o1).
+    const dvec3 o0 = glm::clamp(x + scale * (b0 - x), l0, l1);
+    const dvec3 o1 = glm::clamp(x + scale * (b1 - x), l0, l1);
+    auto rect = [&](double x0, double y0, double x1, double y1) {
+        if (x1 <= x0 || y1 <= y0) return 0.0;
+        const std::array<dvec3, 4> v{dvec3(x0, y0, l0.z), dvec3(x1, y0, l0.z), dvec3(x1, y1, l0.z),
+                                     dvec3(x0, y1, l0.z)};
+        return polygon_irradiance(v, x, dvec3(0, 0, 1), scene.radiance);
+    };
+    if (o1.x <= o0.x || o1.y <= o0.y) return rect(l0.x, l0.y, l1.x, l1.y);  // nothing hidden
+    return rect(l0.x, l0.y, l1.x, o0.y) + rect(l0.x, o1.y, l1.x, l1.y)     // below and above
+           + rect(l0.x, o0.y, o0.x, o1.y) + rect(o1.x, o0.y, l1.x, o1.y);  // left and right
+}
+// ANCHOR_END: shadowed-irradiance
+
 }  // namespace mc

@@ -64,7 +64,7 @@ if(MCBOOK_CHAPTERS)
     string(REPLACE "|" ";" parts "${case}")
     list(GET parts 0 what)
     list(SUBLIST parts 1 -1 args)
-    string(REPLACE ";" "\\;" args "${args}")
+    string(REPLACE ";" "|" args "${args}")  # ctest would split a list
     add_test(NAME "cli: ${what} exits 2"
       COMMAND "${CMAKE_COMMAND}"
         -D "PROGRAM=$<TARGET_FILE:${cli_chapter}>"

@@ -59,3 +59,35 @@ TEST_CASE("the shadow scene has an umbra a penumbra and lit floor") {
     CHECK(half == doctest::Approx(0.5));
     CHECK(mc::polygon_irradiance(light, dvec3(0.0), dvec3(0, 0, 1), 1.0) > 0.0);
 }
+
+TEST_CASE("the exact shadowed irradiance matches lambert where lit and is 0 in the umbra") {
+    const mc::Scene scene = mc::shadow_scene();
+    const auto light = mc::light_vertices(scene);
+    const dvec3 up(0, 0, 1);
+    for (const dvec3 x : {dvec3(-2.0, 0.3, 0.0), dvec3(2.5, -1.0, 0.0), dvec3(0.0, 1.6, 0.0)})
+        CHECK(mc::shadowed_irradiance(scene, x) == doctest::Approx(mc::polygon_irradiance(light, x, up, 1.0)));
+    CHECK(mc::shadowed_irradiance(scene, dvec3(0.6, 0.0, 0.0)) == 0.0);
+    CHECK(mc::shadowed_irradiance(scene, dvec3(0.3, 0.2, 0.0)) == 0.0);
+}
+
+TEST_CASE("the exact shadowed irradiance matches a fine quadrature over the light") {
+    // Midpoint rule over the light's area, n x n points, with the visibility test.
+    const mc::Scene scene = mc::shadow_scene();
+    const dvec3 up(0, 0, 1);
+    for (const dvec3 x : {dvec3(-0.2, 0.0, 0.0), dvec3(-0.25, 0.55, 0.0), dvec3(1.2137, -0.9071, 0.0)}) {
+        const int n = 400;
+        double sum = 0.0;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+                const dvec3 y = scene.light.point((i + 0.5) / n, (j + 0.5) / n);
+                const dvec3 d = y - x;
+                const double r2 = glm::dot(d, d);
+                if (mc::visible(scene, x, y)) sum += glm::dot(up, d) * glm::dot(-scene.light.normal(), d) / (r2 * r2);
+            }
+        const double quadrature = sum * scene.light.area() / (n * n);
+        const double exact = mc::shadowed_irradiance(scene, x);
+        CAPTURE(x.x);
+        CHECK(exact > 0.0);
+        CHECK(std::abs(quadrature - exact) <= 2e-3 * exact);
+    }
+}

@@ -7,6 +7,8 @@
 #include <numbers>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "chapter.h"
 #include "plot.h"
 #include "scene.h"
@@ -91,6 +93,8 @@ TEST_CASE("at the penumbra point the integrand has lit and blocked directions") 
     CHECK(q.blocked > 0);
     CHECK(q.irradiance - q.error_bound > 0.0);
     CHECK(q.irradiance + q.error_bound < lambert(penumbra_point));
+    // Lambert's formula over the visible part of the light gives it exactly.
+    CHECK(std::abs(q.irradiance - mc::shadowed_irradiance(scene, penumbra_point)) <= q.error_bound);
 }
 
 TEST_CASE("in the umbra every direction to the light is blocked") {
@@ -155,37 +159,31 @@ TEST_SUITE("exercise") {
 // The figure: the scene, and the integrand over the hemisphere at the
 // penumbra point.
 
-// Irradiance at x (normal n) from the light, by the midpoint rule over the
-// light's area: the area form of E(x) that chapter 7 will estimate by Monte Carlo.
-double irradiance_over_light(const dvec3& x, const dvec3& n, int k) {
-    const mc::Rectangle& l = scene.light;
-    const dvec3 nl = l.normal();
-    double sum = 0.0;
-    for (int i = 0; i < k; ++i)
-        for (int j = 0; j < k; ++j) {
-            const dvec3 y = l.point((i + 0.5) / k, (j + 0.5) / k);
-            const dvec3 d = y - x;
-            const double r2 = glm::dot(d, d);
-            const dvec3 w = d / std::sqrt(r2);
-            const double cos_x = glm::dot(n, w), cos_y = -glm::dot(nl, w);
-            if (cos_x > 0.0 && cos_y > 0.0 && mc::visible(scene, x, y)) sum += cos_x * cos_y / r2;
-        }
-    return scene.radiance * sum * l.area() / (k * k);
+// Where a point of the scene lands on the camera's film, in pixels.
+glm::dvec2 project(const mc::Camera& camera, const dvec3& p, int width, int height) {
+    const dvec3 d = p - camera.eye;
+    const double depth = glm::dot(d, camera.forward);
+    const double u = glm::dot(d, camera.right) / glm::dot(camera.right, camera.right) / depth;
+    const double v = glm::dot(d, camera.up) / glm::dot(camera.up, camera.up) / depth;
+    return {0.5 * (u + 1.0) * width, 0.5 * (1.0 - v) * height};
 }
 
+const mc::Camera camera = mc::look_at({1.2, -4.6, 2.7}, {0.35, 0.15, 0.35}, 38.0, 4.0 / 3.0);
+
+// The floor's irradiance, exactly, from Lambert's formula over the visible
+// part of the light; the blocker's top sees all of the light.
 mc::Image render_scene(int width, int height) {
-    const mc::Camera camera = mc::look_at({1.2, -4.6, 2.7}, {0.35, 0.15, 0.35}, 38.0, double(width) / height);
     const double exposure = 1.0 / (1.15 * lambert({0.0, 0.0, 0.0}));
     mc::Image image(width, height);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const mc::Hit hit = mc::first_hit(scene, camera.ray((x + 0.5) / width, (y + 0.5) / height));
-            float value = 0.0f;
-            if (hit.surface == mc::Surface::light) value = 1.0f;
-            else if (hit.surface == mc::Surface::floor) value = float(exposure * irradiance_over_light(hit.point, up, 16));
-            else if (hit.surface == mc::Surface::blocker) value = float(0.35 * exposure * irradiance_over_light(hit.point, hit.normal, 16));
-            image.at(x, y) = mc::Color(value);
-            if (hit.surface == mc::Surface::light) image.at(x, y) = mc::srgb8(255, 250, 225);
+            mc::Color c = mc::srgb8(40, 44, 52);  // background
+            if (hit.surface == mc::Surface::light) c = mc::srgb8(255, 250, 225);
+            if (hit.surface == mc::Surface::floor) c = mc::Color(float(exposure * mc::shadowed_irradiance(scene, hit.point)));
+            if (hit.surface == mc::Surface::blocker)
+                c = mc::srgb8(90, 140, 200) * float(0.25 * exposure * (hit.normal.z > 0 ? lambert(hit.point) : 0.0));
+            image.at(x, y) = c;
         }
     return image;
 }
@@ -208,30 +206,35 @@ mc::Image integrand_image(int size, double& peak) {
 }
 
 void draw(mc::ChapterRun& run) {
-    mc::Canvas canvas(1500, 520);
+    mc::Canvas canvas(1500, 580);
     canvas.text(20, 34, "The rendering integral at a point in the penumbra", 22);
 
     // (a) The scene.
     const mc::Image picture = render_scene(520, 390);
     canvas.blit(picture, 20, 70);
+    const glm::dvec2 mark = project(camera, penumbra_point, 520, 390) + glm::dvec2(20, 70);
+    canvas.disk(mark.x, mark.y, 5.0, mc::palette::vermillion);
+    canvas.text(mark.x + 9, mark.y - 6, "x", 18, mc::palette::vermillion);
     canvas.text(20 + 260, 484, "(a) floor, light and blocker; x in the penumbra", 16, mc::palette::black,
                 mc::Align::center);
 
     // (b) L_i cos(theta) over the hemisphere, as seen from x.
     double peak = 0.0;
     const int disk = 390;
+    const double b0 = -0.15;  // the slice of panel (c)
     const mc::Image hemisphere = integrand_image(disk, peak);
     mc::Plot view(canvas, {560, 50, 1000, 500}, {-1, 1, "a = sin θ cos φ"}, {-1, 1, "b = sin θ sin φ"},
-                  "(b) L_i cos θ over the hemisphere at x");
+                  "(b) Lᵢ cos θ over the hemisphere at x");
     view.image(hemisphere, -1, -1, 1, 1);
-    view.finish();
+    view.hline(b0, {.color = mc::palette::sky, .width = 1.5, .label = "slice (c)", .dashed = true});
+    view.finish(mc::Corner::top_right);
+    mc::colorbar(canvas, {640, 518, 960, 534}, mc::colormap_inferno, 0.0, peak, "Lᵢ cos θ");
 
     // (c) A slice through the integrand: it jumps at the light's edge and at the blocker's.
-    const double b0 = -0.15;
     mc::Plot slice(canvas, {1030, 50, 1490, 500}, {-0.3, 0.5, "a, along b = -0.15"},
-                   {0.0, 1.1 * peak, "L_i cos θ"}, "(c) a discontinuous integrand");
+                   {0.0, 1.1 * peak, "Lᵢ cos θ"}, "(c) a discontinuous integrand");
     slice.function([&](double a) { return integrand_on_disk(scene, penumbra_point, a, b0) * hemisphere_direction(a, b0).z; },
-                   {mc::palette::vermillion, 2.5, "L_i cos θ"}, -0.3, 0.5, 1600);
+                   {.color = mc::palette::vermillion, .width = 2.5, .label = "Lᵢ cos θ"}, -0.3, 0.5, 1600);
     slice.finish(mc::Corner::top_left);
     run.save_png(canvas.image(), "ch00_rendering_integral.png");
 

@@ -239,8 +239,8 @@ void draw(mc::ChapterRun& run) {
         std::vector<double> xs(n);
         for (double& x : xs) x = d.sample(mc::uniform_double(rng));
         const double pad = 0.15 * (d.hi - d.lo);
-        const Histogram h = histogram(xs, d.lo - pad, d.hi + pad, bins);
-        const double top = k == 3 ? 5.0 : 1.25 * std::max(1.0, *std::max_element(h.density.begin(), h.density.end()));
+        const Histogram h = histogram(xs, d.lo, d.hi, bins);
+        const double top = k == 3 ? 7.5 : 1.45 * std::max(1.0, *std::max_element(h.density.begin(), h.density.end()));
         const double x0 = 10 + 495.0 * (slots[k] % 3), y0 = 50 + 405.0 * (slots[k] / 3);
         mc::Plot plot(canvas, {x0, y0, x0 + 490, y0 + 400}, {d.lo - pad, d.hi + pad, "x"}, {0.0, top, "density"},
                       std::string(letters[k]) + d.name);
@@ -262,7 +262,7 @@ void draw(mc::ChapterRun& run) {
     // settles at p(x); the point mass's grows like 1/h.
     {
         mc::Plot plot(canvas, {1000, 455, 1490, 855}, {1e-3, 1.0, "bin width h", true},
-                      {0.3, 3e3, "histogram height at the centre", true}, "(f) δ has no density: height 1/h");
+                      {0.3, 1e4, "histogram height", true}, "(f) δ has no density: height 1/h");
         std::vector<double> hs, point_heights, uniform_heights, point_xs(n, 0.0), uniform_xs(n);
         for (double& x : uniform_xs) x = mc::uniform_double(rng);
         for (const int bins : {1, 3, 9, 31, 99, 301, 999}) {
@@ -272,11 +272,10 @@ void draw(mc::ChapterRun& run) {
             uniform_heights.push_back(histogram(uniform_xs, 0.0, 1.0, bins).density[bins / 2]);
             csv.row("point mass", -h / 2, h / 2, point_heights.back(), "");
         }
-        plot.function([](double h) { return 1.0 / h; }, {.color = mc::palette::grey, .width = 1.0, .label = "1/h", .dashed = true}, 1e-3, 1.0);
         plot.line(hs, point_heights, {.color = mc::palette::vermillion, .width = 2.0});
-        plot.points(hs, point_heights, {.color = mc::palette::vermillion, .width = 4.5, .label = "δ at 0"});
+        plot.points(hs, point_heights, {.color = mc::palette::vermillion, .width = 4.5, .label = "δ: bin over 0, exactly 1/h"});
         plot.line(hs, uniform_heights, {.color = mc::palette::blue, .width = 2.0});
-        plot.points(hs, uniform_heights, {.color = mc::palette::blue, .width = 4.5, .label = "p(x) = 1 at 1/2"});
+        plot.points(hs, uniform_heights, {.color = mc::palette::blue, .width = 4.5, .label = "p(x) = 1: bin over 1/2"});
         plot.finish(mc::Corner::top_right);
     }
     run.save_png(canvas.image(), "ch01_random_variables.png");

@@ -1,3 +1,4 @@
+cmake_minimum_required(VERSION 3.25)
 # Draws a chapter's figures into OUT and compares them with those in FIGURES.
 #   cmake -D CHAPTER=<chapter exe> -D DIFF=<figure_diff exe> -D OUT=<scratch dir>
 #         -D FIGURES=<source figures dir> -P check_figures.cmake

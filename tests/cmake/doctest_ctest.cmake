@@ -3,9 +3,7 @@
 # mcbook_add_doctests(target LABEL label [EXTRA_ARGS args...])
 #
 # The cases are listed after each build; cases in TEST_SUITE("exercise") get
-# the label `exercise` as well. With MCBOOK_EXERCISES=ON the solutions are
-# stubs, so every exercise test is expected to fail (WILL_FAIL), and ctest
-# passes only when each of them does fail and every other test passes.
+# the label `exercise` as well, so `ctest -L exercise` runs a student's tests.
 set(MCBOOK_DISCOVER_SCRIPT "${CMAKE_CURRENT_LIST_DIR}/doctest_list.cmake")
 
 function(mcbook_add_doctests target)
@@ -18,7 +16,6 @@ function(mcbook_add_doctests target)
       -D "EXECUTABLE=$<TARGET_FILE:${target}>"
       -D "OUTPUT=${tests_file}"
       -D "LABEL=${arg_LABEL}"
-      -D "EXERCISES=${MCBOOK_EXERCISES}"
       -D "EXTRA_ARGS=${arg_EXTRA_ARGS}"
       -D "WORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}"
       -P "${MCBOOK_DISCOVER_SCRIPT}"

@@ -1,3 +1,4 @@
+cmake_minimum_required(VERSION 3.25)
 # Run after a build: lists the doctest cases of EXECUTABLE and writes OUTPUT,
 # a CTest script with one test per case.
 function(list_cases suite_flag result)
@@ -28,16 +29,12 @@ foreach(kind plain exercise)
     endif()
     set(name "${LABEL}: ${case}")
     set(labels "${LABEL}")
-    set(will_fail FALSE)
     if(kind STREQUAL "exercise")
       list(APPEND labels exercise)
-      if(EXERCISES)
-        set(will_fail TRUE)
-      endif()
     endif()
     string(APPEND script
       "add_test([==[${name}]==] [==[${EXECUTABLE}]==] [==[--test-case=${case}]==] --exit --no-intro --no-version ${EXTRA_ARGS})\n"
-      "set_tests_properties([==[${name}]==] PROPERTIES LABELS \"${labels}\" WILL_FAIL ${will_fail} WORKING_DIRECTORY [==[${WORKING_DIRECTORY}]==])\n")
+      "set_tests_properties([==[${name}]==] PROPERTIES LABELS \"${labels}\" WORKING_DIRECTORY [==[${WORKING_DIRECTORY}]==])\n")
   endforeach()
 endforeach()
 file(WRITE "${OUTPUT}" "${script}")

@@ -1,11 +1,12 @@
+cmake_minimum_required(VERSION 3.25)
 # Runs PROGRAM with ARGS in an empty WORKDIR (figures sent there too) and
 # checks the contract for bad input: exit status 2, exactly one line on
 # stderr, and no file written.
 file(REMOVE_RECURSE "${WORKDIR}")
 file(MAKE_DIRECTORY "${WORKDIR}")
-set(args ${ARGS})
+string(REPLACE "|" ";" args "${ARGS}")
 if(NOT "--out" IN_LIST args)
-  list(APPEND args --out "${WORKDIR}/figures")
+  list(PREPEND args --out "${WORKDIR}/figures")
 endif()
 execute_process(COMMAND "${PROGRAM}" ${args}
   WORKING_DIRECTORY "${WORKDIR}"
