@@ -37,6 +37,7 @@ private:
     std::vector<std::filesystem::path> written_;
 };
 
+// ANCHOR: chapter
 struct Chapter {
     std::string_view id;     // "ch00"
     std::string_view title;  // "The rendering integral"
@@ -46,5 +47,6 @@ struct Chapter {
 // The whole of a chapter's main: parse the flags, run the doctest cases
 // (a failure gives a non-zero exit), draw the figures, say what was written.
 int run_chapter(int argc, char** argv, const Chapter& chapter);
+// ANCHOR_END: chapter
 
 }  // namespace mc

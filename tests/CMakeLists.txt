@@ -14,7 +14,9 @@ add_executable(common_tests
 )
 target_link_libraries(common_tests PRIVATE mc book doctest::doctest)
 target_include_directories(common_tests SYSTEM PRIVATE ${MCBOOK_STB_INCLUDE_DIR})
-mcbook_add_doctests(common_tests LABEL common)
+# One ctest test for the whole suite: doctest names any failing case itself.
+add_test(NAME "common: unit tests of common/" COMMAND common_tests --no-intro --no-version)
+set_tests_properties("common: unit tests of common/" PROPERTIES LABELS common)
 
 # --- the book: listings in sync with the sources, figures embedded -----------
 add_library(book STATIC book.cpp)
@@ -35,14 +37,14 @@ target_include_directories(figure_diff SYSTEM PRIVATE ${MCBOOK_STB_INCLUDE_DIR})
 target_link_libraries(figure_diff PRIVATE mcbook_flags)
 if(MCBOOK_FIGURE_TESTS)
   foreach(chapter IN LISTS MCBOOK_CHAPTERS)
-    add_test(NAME "figures: ${chapter} is current"
+    add_test(NAME "figures: ${chapter} is current and deterministic"
       COMMAND "${CMAKE_COMMAND}"
         -D "CHAPTER=$<TARGET_FILE:${chapter}>"
         -D "DIFF=$<TARGET_FILE:figure_diff>"
         -D "OUT=${CMAKE_CURRENT_BINARY_DIR}/figures/${chapter}"
         -D "FIGURES=${MCBOOK_FIGURES_DIR}"
         -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_figures.cmake")
-    set_tests_properties("figures: ${chapter} is current" PROPERTIES LABELS figures)
+    set_tests_properties("figures: ${chapter} is current and deterministic" PROPERTIES LABELS figures)
   endforeach()
 endif()
 

@@ -250,6 +250,8 @@ void draw(mc::ChapterRun& run) {
 
 }  // namespace
 
+// ANCHOR: main
 int main(int argc, char** argv) {
     return mc::run_chapter(argc, argv, {"ch00", "The rendering integral", draw});
 }
+// ANCHOR_END: main

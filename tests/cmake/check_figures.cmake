@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.25)
-# Draws a chapter's figures into OUT and compares them with those in FIGURES.
+# Draws a chapter's figures into OUT on 1 and on 2 threads, checks that the
+# bytes are the same, and compares the figures with those in FIGURES.
 #   cmake -D CHAPTER=<chapter exe> -D DIFF=<figure_diff exe> -D OUT=<scratch dir>
 #         -D FIGURES=<source figures dir> -P check_figures.cmake
 foreach(var CHAPTER DIFF OUT FIGURES)
@@ -15,18 +16,36 @@ function(fail headline output)
   message(FATAL_ERROR "${headline}\n${output}")
 endfunction()
 
-# A fresh directory, so that only what the chapter draws today is compared.
+# Fresh directories, so that only what the chapter draws today is compared.
 file(REMOVE_RECURSE "${OUT}")
-file(MAKE_DIRECTORY "${OUT}")
+file(MAKE_DIRECTORY "${OUT}/threads-1" "${OUT}/threads-2")
 
-# --no-run skips the chapter's assertions: only the figures are drawn.
-execute_process(COMMAND "${CHAPTER}" --no-run --out "${OUT}"
-  RESULT_VARIABLE rc OUTPUT_VARIABLE output ERROR_VARIABLE output)
-if(NOT rc EQUAL 0)
-  fail("${CHAPTER} --no-run --out ${OUT} failed (exit ${rc}):" "${output}")
+# --no-run skips the chapter's assertions: only the figures (and with --data
+# the CSV behind them) are drawn, once on one thread and once on two.
+foreach(threads 1 2)
+  set(dir "${OUT}/threads-${threads}")
+  execute_process(COMMAND "${CHAPTER}" --no-run --threads ${threads} --out "${dir}" --data "${dir}"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  if(NOT rc EQUAL 0)
+    fail("${CHAPTER} --no-run --threads ${threads} --out ${dir} --data ${dir} failed (exit ${rc}):" "${output}")
+  endif()
+endforeach()
+
+# Same seed, same bytes, whatever the number of threads.
+file(GLOB one RELATIVE "${OUT}/threads-1" "${OUT}/threads-1/*")
+file(GLOB two RELATIVE "${OUT}/threads-2" "${OUT}/threads-2/*")
+if(NOT one STREQUAL two)
+  fail("${CHAPTER} writes different files on 1 and 2 threads:" "${one}\n${two}")
 endif()
+foreach(name IN LISTS one)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E compare_files "${OUT}/threads-1/${name}" "${OUT}/threads-2/${name}"
+    RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    fail("${name} differs between 1 and 2 threads" "")
+  endif()
+endforeach()
 
-execute_process(COMMAND "${DIFF}" "${OUT}" "${FIGURES}"
+execute_process(COMMAND "${DIFF}" "${OUT}/threads-1" "${FIGURES}"
   RESULT_VARIABLE rc OUTPUT_VARIABLE output ERROR_VARIABLE output)
 if(NOT rc EQUAL 0)
   fail("the figures ${CHAPTER} draws are not those in ${FIGURES}:" "${output}")
