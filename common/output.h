@@ -4,6 +4,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 namespace mc {
 
@@ -22,12 +23,29 @@ public:
     template <class... Values>
     void row(const Values&... values) {
         std::size_t i = 0;
-        ((text_ << (i++ ? "," : "") << values), ...);
+        ((text_ << (i++ ? "," : ""), field(values)), ...);
         text_ << '\n';
     }
     void save(const std::filesystem::path& path) const { write_file_atomically(path, text_.str()); }
 
 private:
+    template <class Value>
+    void field(const Value& value) {
+        if constexpr (std::is_convertible_v<const Value&, std::string_view>) {
+            // RFC 4180: quote a text field holding a comma, a quote or a newline.
+            const std::string_view text = value;
+            if (text.find_first_of(",\"\n") == std::string_view::npos) {
+                text_ << text;
+                return;
+            }
+            text_ << '"';
+            for (const char c : text) text_ << (c == '"' ? "\"\"" : std::string_view(&c, 1));
+            text_ << '"';
+        } else {
+            text_ << value;
+        }
+    }
+
     std::ostringstream text_;
 };
 

@@ -53,9 +53,11 @@ TEST_CASE("csv rows are comma separated under their header") {
     mc::CsvWriter csv("method,x");
     csv.row("uniform", 0.5);
     csv.row("cos", 1);
+    csv.row("p(x) = 1 on [0,1)", 2.5);
+    csv.row(std::string("say \"hi\""), -1);
     csv.save(path);
     std::ifstream in(path);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    CHECK(text == "method,x\nuniform,0.5\ncos,1\n");
+    CHECK(text == "method,x\nuniform,0.5\ncos,1\n\"p(x) = 1 on [0,1)\",2.5\n\"say \"\"hi\"\"\",-1\n");
     fs::remove(path);
 }
