@@ -72,7 +72,16 @@ if(MCBOOK_CHAPTERS)
         -D "PROGRAM=$<TARGET_FILE:${cli_chapter}>"
         -D "ARGS=${args}"
         -D "WORKDIR=${cli_dir}/${what}"
-        -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_usage_error.cmake")
+        -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit.cmake")
     set_tests_properties("cli: ${what} exits 2" PROPERTIES LABELS cli)
   endforeach()
+  # --exit runs the assertions only: nothing is drawn or written.
+  add_test(NAME "cli: --exit runs the assertions and writes nothing"
+    COMMAND "${CMAKE_COMMAND}" -D "PROGRAM=$<TARGET_FILE:${cli_chapter}>" -D "ARGS=--exit"
+      -D "WORKDIR=${cli_dir}/exit" -D EXPECT=0
+      -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit.cmake")
+  add_test(NAME "cli: --help prints the usage" COMMAND ${cli_chapter} --help)
+  set_tests_properties("cli: --exit runs the assertions and writes nothing" "cli: --help prints the usage"
+    PROPERTIES LABELS cli)
+  set_tests_properties("cli: --help prints the usage" PROPERTIES PASS_REGULAR_EXPRESSION "Usage: ch[0-9]+ .*--out DIR")
 endif()
