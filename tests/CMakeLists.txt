@@ -75,9 +75,10 @@ if(MCBOOK_CHAPTERS)
         -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit.cmake")
     set_tests_properties("cli: ${what} exits 2" PROPERTIES LABELS cli)
   endforeach()
-  # --exit runs the assertions only: nothing is drawn or written.
+  # --exit runs the assertions only: nothing is drawn or written. (The
+  # exercise suite is left out: in exercise mode it fails, as it must.)
   add_test(NAME "cli: --exit runs the assertions and writes nothing"
-    COMMAND "${CMAKE_COMMAND}" -D "PROGRAM=$<TARGET_FILE:${cli_chapter}>" -D "ARGS=--exit"
+    COMMAND "${CMAKE_COMMAND}" -D "PROGRAM=$<TARGET_FILE:${cli_chapter}>" -D "ARGS=--exit|--test-suite-exclude=exercise"
       -D "WORKDIR=${cli_dir}/exit" -D EXPECT=0
       -P "${CMAKE_CURRENT_SOURCE_DIR}/cmake/expect_exit.cmake")
   add_test(NAME "cli: --help prints the usage" COMMAND ${cli_chapter} --help)
