@@ -52,7 +52,8 @@ void write_png(const Image& image, const std::filesystem::path& path) {
         rgb[3 * i + 2] = to_byte(image.pixels[i].b);
     }
     std::vector<unsigned char> png;
-    if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 3, rgb.data(), image.width * 3))
+    if (!stbi_write_png_to_func(append_bytes, &png, image.width, image.height, 3, rgb.data(),
+                                image.width * 3))
         throw std::runtime_error("cannot encode PNG " + path.string());
     write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }

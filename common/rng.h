@@ -13,8 +13,7 @@ struct Pcg32 {
 
     // Seeding by (seed, stream): every pixel or batch of samples can have its
     // own stream, so results do not depend on the order the work is done in.
-    explicit Pcg32(std::uint64_t seed = 0x853c49e6748fea9bULL,
-                   std::uint64_t stream = 0xda3e39cb94b95bdbULL)
+    explicit Pcg32(std::uint64_t seed = 0x853c49e6748fea9bULL, std::uint64_t stream = 0xda3e39cb94b95bdbULL)
         : increment((stream << 1u) | 1u) {
         next_u32();
         state += seed;

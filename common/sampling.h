@@ -10,7 +10,9 @@ namespace mc {
 // ANCHOR: uniform-interval
 // The uniform density on [a, b): p(x) = 1 / (b - a).
 inline double sample_uniform_interval(double a, double b, double u) { return a + (b - a) * u; }
-inline double uniform_interval_pdf(double a, double b, double x) { return x >= a && x < b ? 1.0 / (b - a) : 0.0; }
+inline double uniform_interval_pdf(double a, double b, double x) {
+    return x >= a && x < b ? 1.0 / (b - a) : 0.0;
+}
 inline double invert_uniform_interval(double a, double b, double x) { return (x - a) / (b - a); }
 // ANCHOR_END: uniform-interval
 

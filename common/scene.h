@@ -190,8 +190,8 @@ inline double shadowed_irradiance(const Scene& scene, const dvec3& x) {
         return polygon_irradiance(v, x, dvec3(0, 0, 1), scene.radiance);
     };
     if (o1.x <= o0.x || o1.y <= o0.y) return rect(l0.x, l0.y, l1.x, l1.y);  // nothing hidden
-    return rect(l0.x, l0.y, l1.x, o0.y) + rect(l0.x, o1.y, l1.x, l1.y)     // below and above
-           + rect(l0.x, o0.y, o0.x, o1.y) + rect(o1.x, o0.y, l1.x, o1.y);  // left and right
+    return rect(l0.x, l0.y, l1.x, o0.y) + rect(l0.x, o1.y, l1.x, l1.y)      // below and above
+           + rect(l0.x, o0.y, o0.x, o1.y) + rect(o1.x, o0.y, l1.x, o1.y);   // left and right
 }
 // ANCHOR_END: shadowed-irradiance
 

@@ -30,7 +30,7 @@ namespace {
 
 // Compilers may round floating point differently, so a figure may be off by
 // a level or two everywhere, and by more on a few edge pixels; nothing else.
-constexpr int channel_tolerance = 2;        // levels of 255
+constexpr int channel_tolerance = 2;  // levels of 255
 // One in 100,000 pixels: a changed digit in a tick label is a hundred or so.
 constexpr double outlier_fraction = 1e-5;  // of the pixels
 

@@ -9,7 +9,8 @@ namespace fs = std::filesystem;
 using Args = std::vector<std::string_view>;
 
 TEST_CASE("the shared flags parse in both spellings") {
-    const mc::Options o = mc::parse_options(Args{"--out", "a", "--seed=7", "--threads", "2", "--data=d"}, "figs");
+    const mc::Options o =
+        mc::parse_options(Args{"--out", "a", "--seed=7", "--threads", "2", "--data=d"}, "figs");
     CHECK(o.out_dir == fs::path("a"));
     CHECK(o.out_given);
     CHECK(o.seed == 7u);
@@ -29,17 +30,24 @@ TEST_CASE("defaults apply when no flag is given") {
 }
 
 TEST_CASE("doctest flags pass through untouched") {
-    const mc::Options o =
-        mc::parse_options(Args{"--exit", "--no-run", "--test-case=a b", "-tc=x", "--dt-success=true", "-s"}, "f");
+    const mc::Options o = mc::parse_options(
+        Args{"--exit", "--no-run", "--test-case=a b", "-tc=x", "--dt-success=true", "-s"}, "f");
     CHECK(o.test_args == std::vector<std::string>{"--exit", "--no-run", "--test-case=a b", "-tc=x",
                                                   "--dt-success=true", "-s"});
 }
 
 TEST_CASE("bad input is a usage error") {
-    const char* bad[][2] = {{"--nope", nullptr},      {"--seed", "abc"},   {"--seed", "-1"},
-                            {"--seed", "1x"},         {"--threads", "0"},  {"--threads", "100000"},
-                            {"--threads", "-3"},      {"--seed", nullptr}, {"--out", ""},
-                            {"--help=yes", nullptr},  {"--seed", "99999999999999999999999"}};
+    const char* bad[][2] = {{"--nope", nullptr},
+                            {"--seed", "abc"},
+                            {"--seed", "-1"},
+                            {"--seed", "1x"},
+                            {"--threads", "0"},
+                            {"--threads", "100000"},
+                            {"--threads", "-3"},
+                            {"--seed", nullptr},
+                            {"--out", ""},
+                            {"--help=yes", nullptr},
+                            {"--seed", "99999999999999999999999"}};
     for (const auto& pair : bad) {
         Args args{pair[0]};
         if (pair[1]) args.push_back(pair[1]);

@@ -13,7 +13,8 @@ TEST_CASE("the srgb curve round trips and hits its anchors") {
     CHECK(mc::srgb_encode(0.0f) == 0.0f);
     CHECK(mc::srgb_encode(1.0f) == doctest::Approx(1.0f));
     CHECK(mc::srgb_encode(0.5f) == doctest::Approx(0.735357f).epsilon(1e-5));
-    for (float v = 0.0f; v <= 1.0f; v += 0.01f) CHECK(mc::srgb_decode(mc::srgb_encode(v)) == doctest::Approx(v).epsilon(1e-5));
+    for (float v = 0.0f; v <= 1.0f; v += 0.01f)
+        CHECK(mc::srgb_decode(mc::srgb_encode(v)) == doctest::Approx(v).epsilon(1e-5));
     CHECK(mc::srgb8(255, 255, 255).g == doctest::Approx(1.0f));
 }
 

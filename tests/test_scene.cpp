@@ -19,14 +19,16 @@ TEST_CASE("lambert gives 0.752275 L for a unit square one above the point") {
 TEST_CASE("lambert approaches pi L as the polygon covers the sky") {
     const double s = 1e4;
     const std::array<dvec3, 4> huge{dvec3(-s, -s, 1), dvec3(s, -s, 1), dvec3(s, s, 1), dvec3(-s, s, 1)};
-    CHECK(mc::polygon_irradiance(huge, dvec3(0.0), dvec3(0, 0, 1), 1.0) == doctest::Approx(std::numbers::pi).epsilon(1e-3));
+    CHECK(mc::polygon_irradiance(huge, dvec3(0.0), dvec3(0, 0, 1), 1.0) ==
+          doctest::Approx(std::numbers::pi).epsilon(1e-3));
 }
 
 TEST_CASE("a small light obeys the inverse square law") {
     // A tiny square of area a straight above at distance d: E ~ L a / d^2.
     const double a = 1e-3, h = std::sqrt(a) / 2;
     const std::array<dvec3, 4> tiny{dvec3(-h, -h, 2), dvec3(h, -h, 2), dvec3(h, h, 2), dvec3(-h, h, 2)};
-    CHECK(mc::polygon_irradiance(tiny, dvec3(0.0), dvec3(0, 0, 1), 1.0) == doctest::Approx(a / 4).epsilon(1e-5));
+    CHECK(mc::polygon_irradiance(tiny, dvec3(0.0), dvec3(0, 0, 1), 1.0) ==
+          doctest::Approx(a / 4).epsilon(1e-5));
 }
 
 TEST_CASE("rays meet rectangles only inside them and in front of the origin") {
@@ -53,8 +55,8 @@ TEST_CASE("the shadow scene has an umbra a penumbra and lit floor") {
                 seen += mc::visible(scene, x, scene.light.point((i + 0.5) / n, (j + 0.5) / n));
         return seen / double(n * n);
     };
-    CHECK(visible_fraction(dvec3(0.6, 0.0, 0.0)) == 0.0);   // umbra
-    CHECK(visible_fraction(dvec3(-2.0, 0.0, 0.0)) == 1.0);  // lit
+    CHECK(visible_fraction(dvec3(0.6, 0.0, 0.0)) == 0.0);         // umbra
+    CHECK(visible_fraction(dvec3(-2.0, 0.0, 0.0)) == 1.0);        // lit
     const double half = visible_fraction(dvec3(-0.2, 0.0, 0.0));  // the blocker's edge halves the light
     CHECK(half == doctest::Approx(0.5));
     CHECK(mc::polygon_irradiance(light, dvec3(0.0), dvec3(0, 0, 1), 1.0) > 0.0);
@@ -65,7 +67,8 @@ TEST_CASE("the exact shadowed irradiance matches lambert where lit and is 0 in t
     const auto light = mc::light_vertices(scene);
     const dvec3 up(0, 0, 1);
     for (const dvec3 x : {dvec3(-2.0, 0.3, 0.0), dvec3(2.5, -1.0, 0.0), dvec3(0.0, 1.6, 0.0)})
-        CHECK(mc::shadowed_irradiance(scene, x) == doctest::Approx(mc::polygon_irradiance(light, x, up, 1.0)));
+        CHECK(mc::shadowed_irradiance(scene, x) ==
+              doctest::Approx(mc::polygon_irradiance(light, x, up, 1.0)));
     CHECK(mc::shadowed_irradiance(scene, dvec3(0.6, 0.0, 0.0)) == 0.0);
     CHECK(mc::shadowed_irradiance(scene, dvec3(0.3, 0.2, 0.0)) == 0.0);
 }
@@ -82,7 +85,8 @@ TEST_CASE("the exact shadowed irradiance matches a fine quadrature over the ligh
                 const dvec3 y = scene.light.point((i + 0.5) / n, (j + 0.5) / n);
                 const dvec3 d = y - x;
                 const double r2 = glm::dot(d, d);
-                if (mc::visible(scene, x, y)) sum += glm::dot(up, d) * glm::dot(-scene.light.normal(), d) / (r2 * r2);
+                if (mc::visible(scene, x, y))
+                    sum += glm::dot(up, d) * glm::dot(-scene.light.normal(), d) / (r2 * r2);
             }
         const double quadrature = sum * scene.light.area() / (n * n);
         const double exact = mc::shadowed_irradiance(scene, x);

@@ -34,10 +34,10 @@ double integrand_on_disk(const mc::Scene& scene, const dvec3& x, double a, doubl
 
 // ANCHOR: quadrature
 struct Quadrature {
-    double irradiance = 0.0;  // the midpoint-rule estimate of E(x)
-    double error_bound = 0.0; // L times the area of the cells an edge may cross
-    int lit = 0;              // cells whose direction reaches the light
-    int blocked = 0;          // cells whose direction meets the blocker first
+    double irradiance = 0.0;   // the midpoint-rule estimate of E(x)
+    double error_bound = 0.0;  // L times the area of the cells an edge may cross
+    int lit = 0;               // cells whose direction reaches the light
+    int blocked = 0;           // cells whose direction meets the blocker first
 };
 
 // E(x) by the midpoint rule on an n x n grid over the disk's square [-1,1]^2.
@@ -69,7 +69,7 @@ Quadrature irradiance_by_quadrature(const mc::Scene& scene, const dvec3& x, int 
 
 const mc::Scene scene = mc::shadow_scene();
 const dvec3 up(0.0, 0.0, 1.0);
-const dvec3 lit_point(-2.0, 0.3, 0.0);        // sees the whole light
+const dvec3 lit_point(-2.0, 0.3, 0.0);         // sees the whole light
 const dvec3 penumbra_point(-0.25, 0.55, 0.0);  // the blocker hides a corner of the light
 const dvec3 umbra_point(0.6, 0.0, 0.0);        // the blocker hides all of it
 
@@ -180,9 +180,11 @@ mc::Image render_scene(int width, int height) {
             const mc::Hit hit = mc::first_hit(scene, camera.ray((x + 0.5) / width, (y + 0.5) / height));
             mc::Color c = mc::srgb8(40, 44, 52);  // background
             if (hit.surface == mc::Surface::light) c = mc::srgb8(255, 250, 225);
-            if (hit.surface == mc::Surface::floor) c = mc::Color(float(exposure * mc::shadowed_irradiance(scene, hit.point)));
+            if (hit.surface == mc::Surface::floor)
+                c = mc::Color(float(exposure * mc::shadowed_irradiance(scene, hit.point)));
             if (hit.surface == mc::Surface::blocker)
-                c = mc::srgb8(90, 140, 200) * float(0.25 * exposure * (hit.normal.z > 0 ? lambert(hit.point) : 0.0));
+                c = mc::srgb8(90, 140, 200) *
+                    float(0.25 * exposure * (hit.normal.z > 0 ? lambert(hit.point) : 0.0));
             image.at(x, y) = c;
         }
     return image;
@@ -233,8 +235,11 @@ void draw(mc::ChapterRun& run) {
     // (c) A slice through the integrand: it jumps at the light's edge and at the blocker's.
     mc::Plot slice(canvas, {1030, 50, 1490, 500}, {-0.3, 0.5, "a, along b = -0.15"},
                    {0.0, 1.1 * peak, "Lᵢ cos θ"}, "(c) a discontinuous integrand");
-    slice.function([&](double a) { return integrand_on_disk(scene, penumbra_point, a, b0) * hemisphere_direction(a, b0).z; },
-                   {.color = mc::palette::vermillion, .width = 2.5, .label = "Lᵢ cos θ"}, -0.3, 0.5, 1600);
+    slice.function(
+        [&](double a) {
+            return integrand_on_disk(scene, penumbra_point, a, b0) * hemisphere_direction(a, b0).z;
+        },
+        {.color = mc::palette::vermillion, .width = 2.5, .label = "Lᵢ cos θ"}, -0.3, 0.5, 1600);
     slice.finish(mc::Corner::top_left);
     run.save_png(canvas.image(), "ch00_rendering_integral.png");
 

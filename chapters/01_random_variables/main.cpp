@@ -98,7 +98,6 @@ Histogram histogram(const std::vector<double>& xs, double lo, double hi, int bin
 }
 // ANCHOR_END: histogram
 
-
 // ANCHOR: tests
 TEST_CASE("each pdf integrates to 1 and vanishes outside its support") {
     for (const Density& d : slide_densities()) {
@@ -215,7 +214,8 @@ TEST_SUITE("exercise") {
         }
         const double mu4 = 1.0 / 240.0;  // the fourth central moment of the triangle
         CHECK(std::abs(stats.mean - 0.5) <= z * std::sqrt(d.variance / sample_count));
-        CHECK(std::abs(stats.variance() - d.variance) <= z * std::sqrt((mu4 - d.variance * d.variance) / sample_count));
+        CHECK(std::abs(stats.variance() - d.variance) <=
+              z * std::sqrt((mu4 - d.variance * d.variance) / sample_count));
         // P(x < 1/4) = 1/8: a binomial count, within z standard deviations.
         const double p = 0.125;
         CHECK(std::abs(below_quarter - p * sample_count) <= z * std::sqrt(sample_count * p * (1 - p)));
@@ -240,22 +240,29 @@ void draw(mc::ChapterRun& run) {
         for (double& x : xs) x = d.sample(mc::uniform_double(rng));
         const double pad = 0.15 * (d.hi - d.lo);
         const Histogram h = histogram(xs, d.lo, d.hi, bins);
-        const double top = k == 3 ? 7.5 : 1.45 * std::max(1.0, *std::max_element(h.density.begin(), h.density.end()));
+        const double top =
+            k == 3 ? 7.5 : 1.45 * std::max(1.0, *std::max_element(h.density.begin(), h.density.end()));
         const double x0 = 10 + 495.0 * (slots[k] % 3), y0 = 50 + 405.0 * (slots[k] / 3);
-        mc::Plot plot(canvas, {x0, y0, x0 + 490, y0 + 400}, {d.lo - pad, d.hi + pad, "x"}, {0.0, top, "density"},
-                      std::string(letters[k]) + d.name);
-        plot.step_histogram(h.edges, h.density, {.color = mc::palette::blue, .width = 1.5, .label = "histogram of samples"});
-        plot.function(d.pdf, {.color = mc::palette::vermillion, .width = 2.5, .label = "p(x)"}, d.lo - pad, d.hi + pad, 2000);
-        if (k == 3) plot.hline(1.0, {.color = mc::palette::grey, .width = 1.0, .label = "density 1", .dashed = true});
+        mc::Plot plot(canvas, {x0, y0, x0 + 490, y0 + 400}, {d.lo - pad, d.hi + pad, "x"},
+                      {0.0, top, "density"}, std::string(letters[k]) + d.name);
+        plot.step_histogram(h.edges, h.density,
+                            {.color = mc::palette::blue, .width = 1.5, .label = "histogram of samples"});
+        plot.function(d.pdf, {.color = mc::palette::vermillion, .width = 2.5, .label = "p(x)"}, d.lo - pad,
+                      d.hi + pad, 2000);
+        if (k == 3)
+            plot.hline(1.0, {.color = mc::palette::grey, .width = 1.0, .label = "density 1", .dashed = true});
         plot.finish();
         for (std::size_t i = 0; i + 1 < h.edges.size(); ++i)
-            csv.row(d.name, h.edges[i], h.edges[i + 1], h.density[i], d.pdf(0.5 * (h.edges[i] + h.edges[i + 1])));
+            csv.row(d.name, h.edges[i], h.edges[i + 1], h.density[i],
+                    d.pdf(0.5 * (h.edges[i] + h.edges[i + 1])));
     }
 
     // (d) The point mass: all samples at 0, drawn as an arrow of height 1 (its mass).
     {
-        mc::Plot plot(canvas, {10, 455, 500, 855}, {-0.5, 0.5, "x"}, {0.0, 1.25, "probability"}, "(d) δ(x): a point mass at 0");
-        plot.arrow(0.0, 0.0, 0.0, 1.0, {.color = mc::palette::vermillion, .width = 2.5, .label = "probability 1 at x = 0"});
+        mc::Plot plot(canvas, {10, 455, 500, 855}, {-0.5, 0.5, "x"}, {0.0, 1.25, "probability"},
+                      "(d) δ(x): a point mass at 0");
+        plot.arrow(0.0, 0.0, 0.0, 1.0,
+                   {.color = mc::palette::vermillion, .width = 2.5, .label = "probability 1 at x = 0"});
         plot.finish();
     }
     // (f) Histogram height at the centre as the bins shrink: a density's
@@ -273,9 +280,11 @@ void draw(mc::ChapterRun& run) {
             csv.row("point mass", -h / 2, h / 2, point_heights.back(), "");
         }
         plot.line(hs, point_heights, {.color = mc::palette::vermillion, .width = 2.0});
-        plot.points(hs, point_heights, {.color = mc::palette::vermillion, .width = 4.5, .label = "δ: bin over 0, exactly 1/h"});
+        plot.points(hs, point_heights,
+                    {.color = mc::palette::vermillion, .width = 4.5, .label = "δ: bin over 0, exactly 1/h"});
         plot.line(hs, uniform_heights, {.color = mc::palette::blue, .width = 2.0});
-        plot.points(hs, uniform_heights, {.color = mc::palette::blue, .width = 4.5, .label = "p(x) = 1: bin over 1/2"});
+        plot.points(hs, uniform_heights,
+                    {.color = mc::palette::blue, .width = 4.5, .label = "p(x) = 1: bin over 1/2"});
         plot.finish(mc::Corner::top_right);
     }
     run.save_png(canvas.image(), "ch01_random_variables.png");
@@ -284,6 +293,4 @@ void draw(mc::ChapterRun& run) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-    return mc::run_chapter(argc, argv, {"ch01", "Random variables", draw});
-}
+int main(int argc, char** argv) { return mc::run_chapter(argc, argv, {"ch01", "Random variables", draw}); }
