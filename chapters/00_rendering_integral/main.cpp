@@ -214,11 +214,16 @@ void draw(mc::ChapterRun& run) {
     // (a) The scene.
     const mc::Image picture = render_scene(520, 390);
     canvas.blit(picture, 20, 70);
-    const glm::dvec2 mark = project(camera, penumbra_point, 520, 390) + glm::dvec2(20, 70);
-    canvas.disk(mark.x, mark.y, 5.0, mc::palette::vermillion);
-    canvas.text(mark.x + 9, mark.y - 6, "x", 18, mc::palette::vermillion);
-    canvas.text(20 + 260, 484, "(a) floor, light and blocker; x in the penumbra", 16, mc::palette::black,
-                mc::Align::center);
+    // The points the assertions test: x in the penumbra, one lit, one in the umbra.
+    const std::pair<dvec3, const char*> marks[] = {
+        {penumbra_point, "x"}, {lit_point, "lit"}, {umbra_point, "umbra"}};
+    for (const auto& [point, name] : marks) {
+        const glm::dvec2 p = project(camera, point, 520, 390) + glm::dvec2(20, 70);
+        canvas.disk(p.x, p.y, 5.0, mc::palette::vermillion);
+        canvas.text(p.x + 9, p.y - 6, name, 18, mc::palette::vermillion);
+    }
+    canvas.text(20 + 260, 484, "(a) floor, light and blocker; the points the tests use", 16,
+                mc::palette::black, mc::Align::center);
 
     // (b) L_i cos(theta) over the hemisphere, as seen from x.
     double peak = 0.0;
@@ -228,7 +233,21 @@ void draw(mc::ChapterRun& run) {
     mc::Plot view(canvas, {560, 50, 1000, 500}, {-1, 1, "a = sin θ cos φ"}, {-1, 1, "b = sin θ sin φ"},
                   "(b) Lᵢ cos θ over the hemisphere at x");
     view.image(hemisphere, -1, -1, 1, 1);
-    view.hline(b0, {.color = mc::palette::sky, .width = 1.5, .label = "slice (c)", .dashed = true});
+    // The whole light's outline: what the blocker cuts away lies inside it.
+    std::vector<double> as, bs;
+    for (int i = 0; i <= 400; ++i) {
+        const double t = 4.0 * i / 400.0;
+        const int edge = std::min(3, static_cast<int>(t));
+        const double f = t - edge;
+        const double corners[5][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}, {0, 0}};
+        const dvec3 y = scene.light.point(corners[edge][0] + f * (corners[edge + 1][0] - corners[edge][0]),
+                                          corners[edge][1] + f * (corners[edge + 1][1] - corners[edge][1]));
+        const dvec3 w = glm::normalize(y - penumbra_point);
+        as.push_back(w.x);
+        bs.push_back(w.y);
+    }
+    view.line(as, bs, {.color = mc::palette::sky, .width = 1.5, .label = "the whole light", .dashed = true});
+    view.hline(b0, {.color = mc::palette::green, .width = 1.5, .label = "slice (c)", .dashed = true});
     view.finish(mc::Corner::top_right);
     mc::colorbar(canvas, {640, 518, 960, 534}, mc::colormap_inferno, 0.0, peak, "Lᵢ cos θ");
 
