@@ -47,7 +47,7 @@ struct Quadrature {
 Quadrature irradiance_by_quadrature(const mc::Scene& scene, const dvec3& x, int n) {
     const double h = 2.0 / n;
     Quadrature q;
-    int edge_cells = 8;
+    int edge_cells = 4 + 4;  // one per corner of the light and of the blocker
     for (int i = 0; i < n; ++i)
         for (int j = 0; j < n; ++j) {
             const double a = -1.0 + (i + 0.5) * h, b = -1.0 + (j + 0.5) * h;
@@ -190,20 +190,16 @@ mc::Image render_scene(int width, int height) {
     return image;
 }
 
-mc::Image integrand_image(int size, double& peak) {
+// L_i cos(theta) over the disk, on a colour scale from 0 to the light's radiance.
+mc::Image integrand_image(int size) {
     mc::Image image(size, size, mc::palette::white);
-    peak = 0.0;
-    std::vector<double> values(size * size);
     for (int y = 0; y < size; ++y)
         for (int x = 0; x < size; ++x) {
             const double a = -1.0 + 2.0 * (x + 0.5) / size, b = 1.0 - 2.0 * (y + 0.5) / size;
-            const double l = integrand_on_disk(scene, penumbra_point, a, b);
-            const double v = l * hemisphere_direction(a, b).z;  // L_i cos(theta)
-            values[y * size + x] = a * a + b * b < 1.0 ? v : -1.0;
-            peak = std::max(peak, v);
+            if (a * a + b * b >= 1.0) continue;
+            const double v = integrand_on_disk(scene, penumbra_point, a, b) * hemisphere_direction(a, b).z;
+            image.at(x, y) = mc::colormap_inferno(v / scene.radiance);
         }
-    for (int i = 0; i < size * size; ++i)
-        if (values[i] >= 0.0) image.pixels[i] = mc::colormap_inferno(values[i] / peak);
     return image;
 }
 
@@ -226,10 +222,9 @@ void draw(mc::ChapterRun& run) {
                 mc::palette::black, mc::Align::center);
 
     // (b) L_i cos(theta) over the hemisphere, as seen from x.
-    double peak = 0.0;
     const int disk = 390;
     const double b0 = -0.15;  // the slice of panel (c)
-    const mc::Image hemisphere = integrand_image(disk, peak);
+    const mc::Image hemisphere = integrand_image(disk);
     mc::Plot view(canvas, {560, 50, 1000, 500}, {-1, 1, "a = sin θ cos φ"}, {-1, 1, "b = sin θ sin φ"},
                   "(b) Lᵢ cos θ over the hemisphere at x");
     view.image(hemisphere, -1, -1, 1, 1);
@@ -249,11 +244,11 @@ void draw(mc::ChapterRun& run) {
     view.line(as, bs, {.color = mc::palette::sky, .width = 1.5, .label = "the whole light", .dashed = true});
     view.hline(b0, {.color = mc::palette::green, .width = 1.5, .label = "slice (c)", .dashed = true});
     view.finish(mc::Corner::top_right);
-    mc::colorbar(canvas, {640, 518, 960, 534}, mc::colormap_inferno, 0.0, peak, "Lᵢ cos θ");
+    mc::colorbar(canvas, {640, 518, 960, 534}, mc::colormap_inferno, 0.0, scene.radiance, "Lᵢ cos θ");
 
     // (c) A slice through the integrand: it jumps at the light's edge and at the blocker's.
     mc::Plot slice(canvas, {1030, 50, 1490, 500}, {-0.3, 0.5, "a, along b = -0.15"},
-                   {0.0, 1.1 * peak, "Lᵢ cos θ"}, "(c) a discontinuous integrand");
+                   {0.0, 1.1 * scene.radiance, "Lᵢ cos θ"}, "(c) a discontinuous integrand");
     slice.function(
         [&](double a) {
             return integrand_on_disk(scene, penumbra_point, a, b0) * hemisphere_direction(a, b0).z;
