@@ -1,4 +1,6 @@
 // The one translation unit that compiles stb's implementations.
+// stb_image reads PNGs back, for the test that compares figures.
+#define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_WRITE_IMPLEMENTATION
 #define STB_TRUETYPE_IMPLEMENTATION
 #if defined(__GNUC__)
@@ -7,7 +9,9 @@
 #pragma GCC diagnostic ignored "-Wunused-function"
 #pragma GCC diagnostic ignored "-Wsign-compare"
 #pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wpedantic"
 #endif
+#include <stb_image.h>
 #include <stb_image_write.h>
 #include <stb_truetype.h>
 #if defined(__GNUC__)

@@ -34,7 +34,7 @@ add_custom_target(update-book
 # --- figures/ is what the code draws today -----------------------------------
 add_executable(figure_diff figure_diff.cpp)
 target_include_directories(figure_diff SYSTEM PRIVATE ${MCBOOK_STB_INCLUDE_DIR})
-target_link_libraries(figure_diff PRIVATE mcbook_flags)
+target_link_libraries(figure_diff PRIVATE mc)
 if(MCBOOK_FIGURE_TESTS)
   foreach(chapter IN LISTS MCBOOK_CHAPTERS)
     add_test(NAME "figures: ${chapter} is current and deterministic"

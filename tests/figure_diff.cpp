@@ -1,19 +1,7 @@
 // figure_diff NEW_DIR FIGURES_DIR: are the committed figures what the code
 // draws today? Compares every PNG in NEW_DIR with its namesake in FIGURES_DIR.
 // Exit status: 0 all current, 1 some stale, 2 bad usage or no figures at all.
-#define STB_IMAGE_IMPLEMENTATION
-#if defined(__GNUC__)
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmissing-field-initializers"
-#pragma GCC diagnostic ignored "-Wunused-function"
-#pragma GCC diagnostic ignored "-Wsign-compare"
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wpedantic"
-#endif
-#include <stb_image.h>
-#if defined(__GNUC__)
-#pragma GCC diagnostic pop
-#endif
+#include <stb_image.h>  // implemented once, in common/stb.cpp
 
 #include <algorithm>
 #include <cstdlib>
