@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -26,11 +27,11 @@ TEST_CASE("uniform floats stay in the half-open unit interval") {
     float lo = 1.0f, hi = 0.0f;
     for (int i = 0; i < 100000; ++i) {
         const float u = mc::uniform_float(rng);
-        REQUIRE(u >= 0.0f);
-        REQUIRE(u < 1.0f);
         lo = std::min(lo, u);
         hi = std::max(hi, u);
     }
+    CHECK(lo >= 0.0f);
+    CHECK(hi < 1.0f);
     CHECK(lo < 1e-4f);
     CHECK(hi > 1.0f - 1e-4f);
 }
@@ -49,12 +50,15 @@ TEST_CASE("uniform doubles have mean one half and variance one twelfth") {
     mc::Pcg32 rng(3u, 9u);
     mc::RunningStats stats;
     const int n = 200000;
+    double lo = 1.0, hi = 0.0;
     for (int i = 0; i < n; ++i) {
         const double u = mc::uniform_double(rng);
-        REQUIRE(u >= 0.0);
-        REQUIRE(u < 1.0);
+        lo = std::min(lo, u);
+        hi = std::max(hi, u);
         stats.add(u);
     }
+    CHECK(lo >= 0.0);
+    CHECK(hi < 1.0);
     // Tolerances from the standard errors at the family level split over 2 tests.
     const double z = mc::normal_two_sided_critical(mc::sidak_alpha(mc::family_alpha, 2));
     const double se_mean = std::sqrt(1.0 / 12.0 / n);

@@ -118,11 +118,13 @@ TEST_CASE("sample means and variances match the closed forms") {
     for (const Density& d : slide_densities()) {
         CAPTURE(d.name);
         mc::RunningStats stats;
+        int outside = 0;  // samples where the pdf is 0
         for (int i = 0; i < sample_count; ++i) {
             const double x = d.sample(mc::uniform_double(rng));
-            REQUIRE(d.pdf(x) > 0.0);  // every sample lies in the support
+            outside += !(d.pdf(x) > 0.0);
             stats.add(x);
         }
+        CHECK(outside == 0);
         const Moments m = moments_by_quadrature(d);
         const double se_mean = std::sqrt(d.variance / sample_count);
         const double se_variance = std::sqrt((m.mu4 - d.variance * d.variance) / sample_count);
@@ -155,8 +157,8 @@ TEST_CASE("the point mass is a point mass") {
     for (std::size_t i = 0; i < xs.size(); ++i) {
         us[i] = mc::uniform_double(rng);
         xs[i] = sample(delta, us[i]);
-        REQUIRE(xs[i] == 0.0);
     }
+    CHECK(std::count(xs.begin(), xs.end(), 0.0) == 1000);
     CHECK(expectation(delta, [](double x) { return std::cos(x) + 2.0; }) == 3.0);
     // The histogram's height over 0 is 1/h for bins of width h: it grows
     // without bound as the bins shrink, so no finite density describes delta.
