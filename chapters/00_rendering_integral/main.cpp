@@ -46,6 +46,13 @@ struct Quadrature {
 // The slack of one cell per polygon corner covers a corner poking into a cell.
 Quadrature irradiance_by_quadrature(const mc::Scene& scene, const dvec3& x, int n) {
     const double h = 2.0 / n;
+    // The integrand at the cells' corners, each shared by four cells, computed once.
+    std::vector<double> corners((n + 1) * (n + 1));
+    for (int i = 0; i <= n; ++i)
+        for (int j = 0; j <= n; ++j)
+            corners[i * (n + 1) + j] = integrand_on_disk(scene, x, -1.0 + i * h, -1.0 + j * h);
+    auto corner = [&](int i, int j) { return corners[i * (n + 1) + j]; };
+
     Quadrature q;
     int edge_cells = 4 + 4;  // one per corner of the light and of the blocker
     for (int i = 0; i < n; ++i)
@@ -56,10 +63,8 @@ Quadrature irradiance_by_quadrature(const mc::Scene& scene, const dvec3& x, int 
             q.lit += centre > 0.0;
             q.blocked += centre == 0.0 && a * a + b * b < 1.0 &&
                          mc::hit_light(scene, {x, hemisphere_direction(a, b)}).has_value();
-            bool same = true;
-            for (const double da : {-0.5, 0.5})
-                for (const double db : {-0.5, 0.5})
-                    same = same && integrand_on_disk(scene, x, a + da * h, b + db * h) == centre;
+            const bool same = corner(i, j) == centre && corner(i + 1, j) == centre &&
+                              corner(i, j + 1) == centre && corner(i + 1, j + 1) == centre;
             edge_cells += !same;
         }
     q.error_bound = scene.radiance * edge_cells * h * h;
