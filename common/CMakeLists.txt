@@ -6,6 +6,7 @@ add_library(mc STATIC
   plot.cpp
   cli.cpp
   output.cpp
+  goodness_of_fit.cpp
 )
 target_include_directories(mc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(mc SYSTEM PRIVATE ${MCBOOK_STB_INCLUDE_DIR})

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "sampling.h"
 
@@ -25,4 +26,110 @@ TEST_CASE("cos family round trips and its pdf is the derivative of its cdf") {
     }
     CHECK(mc::cos_pdf(-1e-9) == 0.0);
     CHECK(mc::cos_pdf(std::numbers::pi / 2) == 0.0);
+}
+
+namespace {
+
+// Midpoint-rule integral of f over [a, b).
+template <class F>
+double integrate(F f, double a, double b, int cells = 100000) {
+    double sum = 0.0;
+    for (int i = 0; i < cells; ++i) sum += f(a + (i + 0.5) * (b - a) / cells);
+    return sum * (b - a) / cells;
+}
+
+// |det J| of a map from [0,1)^2 to the plane at u, by central differences.
+template <class Map>
+double jacobian_determinant(Map map, double u1, double u2, double h = 1e-6) {
+    const glm::dvec2 d1 = (map(u1 + h, u2) - map(u1 - h, u2)) / (2 * h);
+    const glm::dvec2 d2 = (map(u1, u2 + h) - map(u1, u2 - h)) / (2 * h);
+    return std::abs(d1.x * d2.y - d1.y * d2.x);
+}
+
+}  // namespace
+
+TEST_CASE("the discrete family: both searches agree and the pmf is the weights") {
+    const std::vector<double> weights{3, 1, 0, 4, 2};
+    const std::vector<double> cdf = mc::discrete_cdf(weights);
+    CHECK(cdf.back() == 1.0);
+    double total = 0.0;
+    for (int j = 0; j < 5; ++j) {
+        CHECK(mc::discrete_pmf(cdf, j) == doctest::Approx(weights[j] / 10.0).epsilon(1e-15));
+        total += mc::discrete_pmf(cdf, j);
+    }
+    CHECK(total == doctest::Approx(1.0).epsilon(1e-15));
+    for (int k = 0; k < 10000; ++k) {
+        const double u = k / 10000.0;
+        const int j = mc::sample_discrete(cdf, u);
+        CHECK(j == mc::sample_discrete_linear(cdf, u));
+        CHECK(j != 2);
+        const double v = mc::remap_discrete(cdf, j, u);
+        CHECK((v >= 0.0 && v < 1.0));
+    }
+    CHECK(mc::sample_discrete(cdf, 0x1.fffffffffffffp-1) == 4);
+}
+
+TEST_CASE("the power family integrates to 1 and its sampler has its pdf") {
+    for (const int n : {0, 1, 2, 5, 10}) {
+        CAPTURE(n);
+        CHECK(std::abs(integrate([n](double x) { return mc::power_pdf(n, x); }, 0, 1) - 1.0) <= 1e-4);
+        CHECK(mc::power_pdf(n, -1e-12) == 0.0);
+        CHECK(mc::power_pdf(n, 1.0) == 0.0);
+        for (double u = 0.05; u < 1.0; u += 0.05) {
+            const double x = mc::sample_power(n, u), h = 1e-6;
+            CHECK(mc::invert_power(n, x) == doctest::Approx(u).epsilon(1e-12));
+            // The sampler's map stretches du into dx = du / p(x).
+            const double dx_du = (mc::sample_power(n, u + h) - mc::sample_power(n, u - h)) / (2 * h);
+            CHECK(mc::power_pdf(n, x) * dx_du == doctest::Approx(1.0).epsilon(1e-6));
+        }
+    }
+    const double u[] = {0.25, 0.75, 0.5};
+    CHECK(mc::sample_power_max(u) == 0.75);
+}
+
+TEST_CASE("the disk samplers: pdf integrates to 1 and matches each map's Jacobian") {
+    // Integral over the square [-1,1]^2 of the disk's pdf, by the midpoint rule.
+    const int cells = 2000;
+    double integral = 0.0;
+    for (int i = 0; i < cells; ++i)
+        for (int j = 0; j < cells; ++j)
+            integral += mc::disk_pdf({-1 + (i + 0.5) * 2.0 / cells, -1 + (j + 0.5) * 2.0 / cells});
+    CHECK(std::abs(integral * 4.0 / (double(cells) * cells) - 1.0) <= 1e-4);
+    CHECK(mc::disk_pdf({1.0, 0.0}) == 0.0);
+    CHECK(mc::disk_pdf({0.8, 0.7}) == 0.0);
+    for (double u1 = 0.03; u1 < 1.0; u1 += 0.07)
+        for (double u2 = 0.03; u2 < 1.0; u2 += 0.07) {
+            CAPTURE(u1);
+            CAPTURE(u2);
+            const glm::dvec2 p = mc::sample_disk_polar(u1, u2), q = mc::sample_disk_concentric(u1, u2);
+            // Both maps are area-preserving up to the constant pi: p = 1 / (pi |det J|) ...
+            CHECK(mc::disk_pdf(p) * jacobian_determinant(mc::sample_disk_polar, u1, u2) ==
+                  doctest::Approx(1.0).epsilon(1e-6));
+            if (std::abs(std::abs(2 * u1 - 1) - std::abs(2 * u2 - 1)) > 1e-4)  // off the seams
+                CHECK(mc::disk_pdf(q) * jacobian_determinant(mc::sample_disk_concentric, u1, u2) ==
+                      doctest::Approx(1.0).epsilon(1e-6));
+            // ... and each inverse takes the point back to its (u1, u2).
+            const glm::dvec2 back_p = mc::invert_disk_polar(p), back_q = mc::invert_disk_concentric(q);
+            CHECK(back_p.x == doctest::Approx(u1).epsilon(1e-12));
+            CHECK(back_p.y == doctest::Approx(u2).epsilon(1e-12));
+            CHECK(back_q.x == doctest::Approx(u1).epsilon(1e-12));
+            CHECK(back_q.y == doctest::Approx(u2).epsilon(1e-12));
+        }
+}
+
+TEST_CASE("the rejection samplers return points of their domain") {
+    mc::Pcg32 rng(2024, 11);
+    long candidates = 0;
+    for (int i = 0; i < 1000; ++i) {
+        const mc::Accepted<glm::dvec2> d = mc::sample_disk_rejection(rng);
+        const mc::Accepted<glm::dvec3> s = mc::sample_sphere_rejection(rng);
+        CHECK(glm::dot(d.value, d.value) < 1.0);
+        CHECK(std::abs(glm::length(s.value) - 1.0) <= 1e-15);
+        CHECK(d.candidates >= 1);
+        CHECK(s.candidates >= 1);
+        candidates += d.candidates;
+    }
+    CHECK(candidates >= 1000);
+    // The sphere's pdf is per unit solid angle: 4 pi of it integrates to 1.
+    CHECK(mc::uniform_sphere_pdf() * 4 * std::numbers::pi == doctest::Approx(1.0).epsilon(1e-15));
 }

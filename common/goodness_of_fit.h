@@ -1,0 +1,71 @@
+#pragma once
+// Goodness-of-fit tests: does a sampler produce the distribution it claims?
+// Each test returns a report with its statistic, degrees of freedom and
+// p-value, judged against a significance level, so a failing check says why.
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace mc {
+
+// ANCHOR: test-report
+// The outcome of one statistical test. p is the probability, if the sampler
+// is right, of a statistic at least this extreme. The test rejects the
+// sampler when p < alpha. A test that could not be carried out has p = NaN:
+// it then neither passes nor rejects, so no check on it can succeed.
+struct TestReport {
+    std::string test;  // "chi-square", "Kolmogorov-Smirnov", ...
+    double statistic = 0.0;
+    double dof = 0.0;  // degrees of freedom, 0 where the test has none
+    double p = 0.0;
+    double alpha = 0.0;
+    std::string note;  // sample count, cells pooled, what went wrong
+
+    bool passed() const { return p >= alpha; }
+    bool rejected() const { return p < alpha; }
+};
+std::ostream& operator<<(std::ostream& out, const TestReport& report);
+// ANCHOR_END: test-report
+
+// ANCHOR: gamma-q
+// The regularized upper incomplete gamma function
+// Q(a, x) = (1 / Gamma(a)) * integral_x^inf t^(a-1) e^(-t) dt.
+double regularized_gamma_q(double a, double x);
+
+// The probability that a chi-square variable with dof degrees of freedom
+// exceeds x: Q(dof / 2, x / 2).
+inline double chi_square_upper_tail(double x, double dof) { return regularized_gamma_q(0.5 * dof, 0.5 * x); }
+// ANCHOR_END: gamma-q
+
+// ANCHOR: chi-square
+// Pearson's chi-square test of observed counts against expected counts
+// (N times each cell's probability). Cells are sorted by expected count and
+// those under min_expected are pooled until the pool reaches it; a sample
+// in a cell of expected count 0 rejects the sampler outright.
+TestReport chi_square_test(std::span<const double> observed, std::span<const double> expected, double alpha,
+                           double min_expected = 5.0);
+// ANCHOR_END: chi-square
+
+// ANCHOR: kolmogorov-smirnov
+// Q_KS(lambda) = 2 sum_{j>=1} (-1)^(j-1) exp(-2 j^2 lambda^2): the limiting
+// probability that sqrt(N) times the KS distance exceeds lambda.
+double kolmogorov_q(double lambda);
+
+// The one-sample Kolmogorov-Smirnov test of samples against a continuous CDF.
+TestReport kolmogorov_smirnov_test(std::vector<double> samples, const std::function<double(double)>& cdf,
+                                   double alpha);
+
+// The two-sample test: do two sets of samples come from the same law?
+TestReport kolmogorov_smirnov_two_sample_test(std::vector<double> a, std::vector<double> b, double alpha);
+// ANCHOR_END: kolmogorov-smirnov
+
+// ANCHOR: binomial-test
+// Is a count of successes in n trials consistent with the rate p? The normal
+// approximation to the binomial, z = (k - n p) / sqrt(n p (1 - p)), two-sided.
+TestReport binomial_test(std::int64_t successes, std::int64_t trials, double p, double alpha);
+// ANCHOR_END: binomial-test
+
+}  // namespace mc
