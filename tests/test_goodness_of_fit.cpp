@@ -172,9 +172,9 @@ TEST_CASE("the binomial test") {
 // ANCHOR: p-values-uniform
 TEST_CASE("over 200 seeds a right sampler's p-values are uniform and a wrong one's are not") {
     // Under a right sampler p is uniform on [0,1]: the fraction of seeds with
-    // p below 0.05 and below 0.5 is binomial. Six binomial checks share the family level.
+    // p below 0.05 and below 0.5 is binomial. Four binomial checks share the family level.
     const int seeds = 200;
-    const double alpha = mc::sidak_alpha(mc::family_alpha, 6);
+    const double alpha = mc::sidak_alpha(mc::family_alpha, 4);
     int chi_05 = 0, chi_50 = 0, ks_05 = 0, ks_50 = 0, wrong_05 = 0;
     for (int seed = 0; seed < seeds; ++seed) {
         mc::Pcg32 rng(seed, 7);
@@ -211,15 +211,14 @@ TEST_CASE("a pdf a few percent off is caught by its integral, not by chi-square"
     for (int i = 0; i < cells; ++i) integral += c * mc::power_pdf(2, (i + 0.5) / cells) / cells;
     CHECK(std::abs(integral - 1.0) > 1e-4);
     CHECK(std::abs(integral - c) <= 1e-6);
-    // Chi-square with expected counts c N p_i: the statistic's mean grows by
-    // about N (c-1)^2 / c over its dof. At N = 10^4 samples and 100 cells that
-    // is under one standard deviation sqrt(2 dof) of the statistic: the test
-    // almost never notices, whatever the seed.
-    const double n = 1e4, dof = 99;
-    const double excess = n * (c - 1) * (c - 1) / c;
-    CHECK(excess < std::sqrt(2 * dof));
-    // Run it: with a right sampler the scaled test rejects at 0.05 on barely
-    // more seeds than the unscaled one, while the integral fails every time.
+    // Chi-square with expected counts c N p_i: the statistic's mean moves by
+    // N (c-1)^2 / c - K (1 - 1/c) = 5.8 for N = 10^4 samples in K = 100
+    // cells, under half its standard deviation sqrt(2 dof) = 14.
+    const double n = 1e4, cells_k = 100, dof = cells_k - 1;
+    const double shift = n * (c - 1) * (c - 1) / c - cells_k * (1 - 1 / c);
+    CHECK(shift < 0.5 * std::sqrt(2 * dof));
+    // So at level 0.05 it rejects on only about one seed in eight (the level
+    // alone accounts for one in twenty), while the integral fails every time.
     int scaled_rejections = 0;
     const int seeds = 200;
     for (int seed = 0; seed < seeds; ++seed) {
@@ -231,8 +230,6 @@ TEST_CASE("a pdf a few percent off is caught by its integral, not by chi-square"
             expected[i] = c * n * (mc::invert_power(2, (i + 1) / 100.0) - mc::invert_power(2, i / 100.0));
         scaled_rejections += mc::chi_square_test(observed, expected, 0.05).rejected();
     }
-    // The power of a shift of 9 on dof 99 is about 0.14 at level 0.05 (the
-    // noncentral chi-square); 200 seeds give a binomial count around 28.
     CHECK(scaled_rejections < seeds / 4);
 }
 // ANCHOR_END: normalisation-blind
