@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "chapter.h"
+#include "histogram.h"
 #include "plot.h"
 #include "sampling.h"
 #include "stats.h"
@@ -78,26 +79,6 @@ Moments moments_by_quadrature(const Density& d, int n = 100000) {
 
 constexpr int sample_count = 100000;
 
-// ANCHOR: histogram
-struct Histogram {
-    std::vector<double> edges, density;
-};
-
-// A histogram normalised as a density: count / (N * bin width).
-Histogram histogram(const std::vector<double>& xs, double lo, double hi, int bins) {
-    Histogram h;
-    std::vector<double> counts(bins, 0.0);
-    for (const double x : xs) {
-        const int i = static_cast<int>(std::floor((x - lo) / (hi - lo) * bins));
-        if (i >= 0 && i < bins) counts[i] += 1.0;
-    }
-    const double width = (hi - lo) / bins;
-    for (int i = 0; i <= bins; ++i) h.edges.push_back(lo + i * width);
-    for (const double c : counts) h.density.push_back(c / (xs.size() * width));
-    return h;
-}
-// ANCHOR_END: histogram
-
 // ANCHOR: tests
 TEST_CASE("each pdf integrates to 1 and vanishes outside its support") {
     for (const Density& d : slide_densities()) {
@@ -164,12 +145,12 @@ TEST_CASE("the point mass is a point mass") {
     // without bound as the bins shrink, so no finite density describes delta.
     for (const int bins : {11, 101, 1001}) {
         const double h = 1.0 / bins;
-        CHECK(histogram(xs, -0.5, 0.5, bins).density[bins / 2] == doctest::Approx(1.0 / h));
+        CHECK(mc::histogram(xs, -0.5, 0.5, bins).density[bins / 2] == doctest::Approx(1.0 / h));
     }
     // A density's histogram settles down instead: about 1 for uniform samples,
     // within a binomial bound on the count in the bin.
     const double z = mc::normal_two_sided_critical(mc::family_alpha);
-    const double count = histogram(us, 0.0, 1.0, 11).density[5] * (us.size() / 11.0);
+    const double count = mc::histogram(us, 0.0, 1.0, 11).density[5] * (us.size() / 11.0);
     CHECK(std::abs(count - us.size() / 11.0) <= z * std::sqrt(us.size() * (1.0 / 11) * (10.0 / 11)));
 }
 // ANCHOR_END: tests
@@ -241,7 +222,7 @@ void draw(mc::ChapterRun& run) {
         std::vector<double> xs(n);
         for (double& x : xs) x = d.sample(mc::uniform_double(rng));
         const double pad = 0.15 * (d.hi - d.lo);
-        const Histogram h = histogram(xs, d.lo, d.hi, bins);
+        const mc::Histogram h = mc::histogram(xs, d.lo, d.hi, bins);
         const double top =
             k == 3 ? 7.5 : 1.45 * std::max(1.0, *std::max_element(h.density.begin(), h.density.end()));
         const double x0 = 10 + 495.0 * (slots[k] % 3), y0 = 50 + 405.0 * (slots[k] / 3);
@@ -277,8 +258,8 @@ void draw(mc::ChapterRun& run) {
         for (const int bins : {1, 3, 9, 31, 99, 301, 999}) {
             const double h = 1.0 / bins;
             hs.push_back(h);
-            point_heights.push_back(histogram(point_xs, -0.5, 0.5, bins).density[bins / 2]);
-            uniform_heights.push_back(histogram(uniform_xs, 0.0, 1.0, bins).density[bins / 2]);
+            point_heights.push_back(mc::histogram(point_xs, -0.5, 0.5, bins).density[bins / 2]);
+            uniform_heights.push_back(mc::histogram(uniform_xs, 0.0, 1.0, bins).density[bins / 2]);
             csv.row("point mass", -h / 2, h / 2, point_heights.back(), "");
         }
         plot.line(hs, point_heights, {.color = mc::palette::vermillion, .width = 2.0});
