@@ -133,6 +133,24 @@ TestReport chi_square_test(std::span<const double> observed, std::span<const dou
 }
 // ANCHOR_END: chi-square-impl
 
+std::vector<double> cell_masses_by_quadrature(const std::function<double(double, double)>& pdf, double x0,
+                                              double x1, int nx, double y0, double y1, int ny, int sub) {
+    std::vector<double> masses(static_cast<std::size_t>(nx) * ny, 0.0);
+    const double hx = (x1 - x0) / (nx * sub), hy = (y1 - y0) / (ny * sub);
+    for (int i = 0; i < nx * sub; ++i)
+        for (int j = 0; j < ny * sub; ++j)
+            masses[(i / sub) * ny + j / sub] += pdf(x0 + (i + 0.5) * hx, y0 + (j + 0.5) * hy) * hx * hy;
+    return masses;
+}
+
+double quadrature_shift(std::span<const double> masses, std::span<const double> finer, double n) {
+    if (masses.size() != finer.size()) return nan;
+    double shift = 0.0;
+    for (std::size_t i = 0; i < masses.size(); ++i)
+        if (masses[i] > 0.0) shift += (masses[i] - finer[i]) * (masses[i] - finer[i]) / masses[i];
+    return n * shift;
+}
+
 // ANCHOR: kolmogorov-smirnov-impl
 double kolmogorov_q(double lambda) {
     if (std::isnan(lambda)) return nan;

@@ -49,6 +49,20 @@ TestReport chi_square_test(std::span<const double> observed, std::span<const dou
                            double min_expected = 5.0);
 // ANCHOR_END: chi-square
 
+// ANCHOR: cell-masses
+// Where a density has no closed-form cell masses: the probability of each of
+// nx * ny equal cells of [x0,x1) x [y0,y1), cell (i, j) at index i * ny + j,
+// by the midpoint rule on sub x sub points per cell.
+std::vector<double> cell_masses_by_quadrature(const std::function<double(double, double)>& pdf, double x0,
+                                              double x1, int nx, double y0, double y1, int ny, int sub);
+
+// Masses t that are off from the true p shift the mean of Pearson's statistic
+// for N samples by about N sum (t - p)^2 / t. Estimated from a finer
+// quadrature standing in for p, it must stay far below the statistic's
+// standard deviation, sqrt(2 K) for K cells.
+double quadrature_shift(std::span<const double> masses, std::span<const double> finer, double n);
+// ANCHOR_END: cell-masses
+
 // ANCHOR: kolmogorov-smirnov
 // Q_KS(lambda) = 2 sum_{j>=1} (-1)^(j-1) exp(-2 j^2 lambda^2): the limiting
 // probability that sqrt(N) times the KS distance exceeds lambda.

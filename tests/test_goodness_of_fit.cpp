@@ -137,6 +137,43 @@ TEST_CASE("the chi-square test pools small cells and rejects the impossible") {
     CHECK(text.str().find("passes") != std::string::npos);
 }
 
+TEST_CASE("cell masses by quadrature are fine enough for the chi-square test") {
+    // p(x, y) = 9 x^2 y^2 on the unit square, sampled as (cbrt u1, cbrt u2); its
+    // exact cell masses are products of differences of cubes.
+    const auto pdf = [](double x, double y) { return 9 * x * x * y * y; };
+    const int k = 12;
+    const std::vector<double> coarse = mc::cell_masses_by_quadrature(pdf, 0, 1, k, 0, 1, k, 4);
+    const std::vector<double> fine = mc::cell_masses_by_quadrature(pdf, 0, 1, k, 0, 1, k, 32);
+    std::vector<double> exact;
+    for (int i = 0; i < k; ++i)
+        for (int j = 0; j < k; ++j)
+            exact.push_back((std::pow((i + 1.0) / k, 3) - std::pow(double(i) / k, 3)) *
+                            (std::pow((j + 1.0) / k, 3) - std::pow(double(j) / k, 3)));
+    const double n = 1e5, spread = std::sqrt(2.0 * k * k);
+    // The finer quadrature stands in for the exact masses. The midpoint rule's
+    // error falls as 1/sub^2, so the finer one's is 1/64 of the coarse one's,
+    // and the estimated shift is low by about 2/64 of itself. Both are far
+    // below the spread of the statistic.
+    const double estimated = mc::quadrature_shift(coarse, fine, n),
+                 actual = mc::quadrature_shift(coarse, exact, n);
+    REQUIRE(std::isfinite(estimated));
+    CHECK(estimated == doctest::Approx(actual).epsilon(0.05));
+    CHECK(actual <= 0.01 * spread);
+    // With those masses, samples of the density pass; samples of 4xy do not.
+    mc::Pcg32 rng(2024, 12);
+    std::vector<double> right(k * k, 0.0), wrong(k * k, 0.0), expected;
+    for (int s = 0; s < n; ++s) {
+        const double u1 = mc::uniform_double(rng), u2 = mc::uniform_double(rng);
+        right[int(std::cbrt(u1) * k) * k + int(std::cbrt(u2) * k)] += 1;
+        wrong[int(std::sqrt(u1) * k) * k + int(std::sqrt(u2) * k)] += 1;
+    }
+    for (const double t : coarse) expected.push_back(n * t);
+    const mc::TestReport pass = mc::chi_square_test(right, expected, mc::family_alpha);
+    const mc::TestReport reject = mc::chi_square_test(wrong, expected, 1e-12);
+    CHECK_MESSAGE(pass.passed(), pass);
+    CHECK_MESSAGE(reject.rejected(), reject);
+}
+
 TEST_CASE("the KS statistics are right on small examples") {
     const auto uniform_cdf = [](double x) { return std::clamp(x, 0.0, 1.0); };
     // One sample at 1/2: the empirical CDF jumps from 0 to 1 there, D = 1/2.
