@@ -133,6 +133,23 @@ TestReport chi_square_test(std::span<const double> observed, std::span<const dou
 }
 // ANCHOR_END: chi-square-impl
 
+std::string deviation_map(std::span<const double> observed, std::span<const double> expected, int columns) {
+    if (observed.size() != expected.size() || columns < 1) return "(no map: sizes differ)";
+    std::string map;
+    for (std::size_t i = 0; i < observed.size(); ++i) {
+        const double o = observed[i], e = expected[i];
+        const double z = e > 0.0 ? (o - e) / std::sqrt(e) : 0.0;
+        map += e <= 0.0    ? (o > 0.0 ? '!' : ' ')
+               : z >= 4.0  ? '#'
+               : z >= 2.0  ? '+'
+               : z <= -4.0 ? '='
+               : z <= -2.0 ? '-'
+                           : '.';
+        if ((i + 1) % columns == 0 || i + 1 == observed.size()) map += '\n';
+    }
+    return map;
+}
+
 std::vector<double> cell_masses_by_quadrature(const std::function<double(double, double)>& pdf, double x0,
                                               double x1, int nx, double y0, double y1, int ny, int sub) {
     std::vector<double> masses(static_cast<std::size_t>(nx) * ny, 0.0);

@@ -49,6 +49,14 @@ TestReport chi_square_test(std::span<const double> observed, std::span<const dou
                            double min_expected = 5.0);
 // ANCHOR_END: chi-square
 
+// ANCHOR: deviation-map
+// Where the counts miss, as a picture in text: the cells in rows of `columns`,
+// one character each by the cell's deviation z = (O - E) / sqrt(E):
+// '.' within 2, '+' or '-' beyond 2, '#' or '=' beyond 4 (too many or too
+// few), '!' for a sample where none can be (E = 0), ' ' for an empty cell of E = 0.
+std::string deviation_map(std::span<const double> observed, std::span<const double> expected, int columns);
+// ANCHOR_END: deviation-map
+
 // ANCHOR: cell-masses
 // Where a density has no closed-form cell masses: the probability of each of
 // nx * ny equal cells of [x0,x1) x [y0,y1), cell (i, j) at index i * ny + j,

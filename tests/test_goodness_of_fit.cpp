@@ -137,6 +137,17 @@ TEST_CASE("the chi-square test pools small cells and rejects the impossible") {
     CHECK(text.str().find("passes") != std::string::npos);
 }
 
+// ANCHOR: deviation-map-test
+TEST_CASE("the deviation map shows where the counts miss") {
+    // Expected 100 in each of 2 x 4 cells (sd 10), plus a cell that must stay
+    // empty: deviations of 0, +1.5, +2.5, +5, -1, -3, -6 sd, and a sample where none can be.
+    const std::vector<double> expected{100, 100, 100, 100, 100, 100, 100, 0};
+    const std::vector<double> observed{100, 115, 125, 150, 90, 70, 40, 1};
+    CHECK(mc::deviation_map(observed, expected, 4) == "..+#\n.-=!\n");
+    CHECK(mc::deviation_map(observed, expected, 3) == "..+\n#.-\n=!\n");
+}
+// ANCHOR_END: deviation-map-test
+
 TEST_CASE("cell masses by quadrature are fine enough for the chi-square test") {
     // p(x, y) = 9 x^2 y^2 on the unit square, sampled as (cbrt u1, cbrt u2); its
     // exact cell masses are products of differences of cubes.

@@ -171,7 +171,7 @@ TEST_CASE("the remapped xi is uniform and independent of the event") {
     const int n = 200000, bins = 10;
     const std::vector<double> table = reuse_table(cdf, mc::remap_discrete, rng, n, bins);
     const mc::TestReport r = mc::chi_square_test(table, expected_table(n, bins), family_level());
-    CHECK_MESSAGE(r.passed(), r);
+    CHECK_MESSAGE(r.passed(), r << "\n" << mc::deviation_map(table, expected_table(n, bins), bins));
 }
 
 TEST_CASE("negative control: a CDF off by one event is rejected") {
@@ -337,7 +337,7 @@ TEST_SUITE("exercise") {
         }
         CHECK(outside == 0);
         const mc::TestReport r = mc::chi_square_test(observed, expected, mc::family_alpha);
-        CHECK_MESSAGE(r.passed(), r);
+        CHECK_MESSAGE(r.passed(), r << "\n" << mc::deviation_map(observed, expected, sky_columns));
     }
 }
 

@@ -114,21 +114,27 @@ TEST_CASE("the right samplers fill cells of equal area equally") {
     const CellCounts polar =
         cell_counts(mc::sample_disk_polar, mc::invert_disk_polar, rng, sample_count, grid);
     const mc::TestReport polar_report = mc::chi_square_test(polar.observed, polar.expected, alpha);
-    CHECK_MESSAGE(polar_report.passed(), polar_report);
+    CHECK_MESSAGE(polar_report.passed(), polar_report
+                                             << "\n"
+                                             << mc::deviation_map(polar.observed, polar.expected, grid));
 
     mc::Pcg32 rng2(2024, 2);
     const CellCounts concentric =
         cell_counts(mc::sample_disk_concentric, mc::invert_disk_polar, rng2, sample_count, grid);
     const mc::TestReport concentric_report =
         mc::chi_square_test(concentric.observed, concentric.expected, alpha);
-    CHECK_MESSAGE(concentric_report.passed(), concentric_report);
+    CHECK_MESSAGE(concentric_report.passed(),
+                  concentric_report << "\n"
+                                    << mc::deviation_map(concentric.observed, concentric.expected, grid));
 
     // The concentric map's own strata hold equal shares of uniform points too.
     mc::Pcg32 rng3(2024, 3);
     const CellCounts strata =
         cell_counts(mc::sample_disk_polar, mc::invert_disk_concentric, rng3, sample_count, grid);
     const mc::TestReport strata_report = mc::chi_square_test(strata.observed, strata.expected, alpha);
-    CHECK_MESSAGE(strata_report.passed(), strata_report);
+    CHECK_MESSAGE(strata_report.passed(), strata_report
+                                              << "\n"
+                                              << mc::deviation_map(strata.observed, strata.expected, grid));
 }
 
 TEST_CASE("the wrong sampler and the subtle bug are rejected") {
@@ -136,6 +142,11 @@ TEST_CASE("the wrong sampler and the subtle bug are rejected") {
     const CellCounts wrong = cell_counts(sample_disk_wrong, mc::invert_disk_polar, rng, sample_count, grid);
     const mc::TestReport wrong_report = mc::chi_square_test(wrong.observed, wrong.expected, 1e-12);
     CHECK_MESSAGE(wrong_report.rejected(), wrong_report);
+    // Where it misses: a row of the map is a ring of equal area, inner rings
+    // first. The innermost holds far too many samples, the outermost far too few.
+    const std::string map = mc::deviation_map(wrong.observed, wrong.expected, grid);
+    CHECK(map.substr(0, grid) == std::string(grid, '#'));
+    CHECK(map.substr((grid - 1) * (grid + 1), grid) == std::string(grid, '='));
 
     mc::Pcg32 rng2(2024, 5);
     const CellCounts subtle =

@@ -154,7 +154,7 @@ TEST_CASE("the disk by rejection is uniform") {
     const double area = pi / observed.size();
     const std::vector<double> expected(observed.size(), n * mc::disk_pdf({0.0, 0.0}) * area);
     const mc::TestReport r = mc::chi_square_test(observed, expected, family_level());
-    CHECK_MESSAGE(r.passed(), r);
+    CHECK_MESSAGE(r.passed(), r << "\n" << mc::deviation_map(observed, expected, n_r2));
 }
 // ANCHOR_END: tests-disk
 
@@ -197,7 +197,7 @@ TEST_CASE("directions by rejection are uniform on the sphere") {
     mc::Pcg32 rng(2024, 4);
     const SphereCounts c = sphere_counts([&] { return mc::sample_sphere_rejection(rng).value; }, 200000);
     const mc::TestReport r = mc::chi_square_test(c.observed, c.expected, family_level());
-    CHECK_MESSAGE(r.passed(), r);
+    CHECK_MESSAGE(r.passed(), r << "\n" << mc::deviation_map(c.observed, c.expected, n_z));
 }
 
 TEST_CASE("a normalised cube point is not a uniform direction") {
@@ -364,7 +364,7 @@ TEST_SUITE("exercise") {
         CHECK_MESSAGE(rate.passed(), rate);
         const std::vector<double> expected(observed.size(), static_cast<double>(n) / observed.size());
         const mc::TestReport r = mc::chi_square_test(observed, expected, alpha);
-        CHECK_MESSAGE(r.passed(), r);
+        CHECK_MESSAGE(r.passed(), r << "\n" << mc::deviation_map(observed, expected, n_s * n_t));
     }
 }
 
