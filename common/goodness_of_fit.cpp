@@ -254,10 +254,8 @@ TestReport binomial_test(std::int64_t successes, std::int64_t trials, double p, 
     note << successes << " of " << trials << ", rate " << k / n << " against " << p;
     const double sd = std::sqrt(n * p * (1.0 - p));
     if (sd == 0.0) {  // p is 0 or 1: only k = n p is possible
-        const bool possible = k == n * p;
-        return {name,  possible ? 0.0 : std::numeric_limits<double>::infinity(),
-                0.0,   possible ? 1.0 : 0.0,
-                alpha, note.str()};
+        const double z = k == n * p ? 0.0 : std::numeric_limits<double>::infinity();
+        return {name, z, 0.0, z == 0.0 ? 1.0 : 0.0, alpha, note.str()};
     }
     const double z = (k - n * p) / sd;
     return {name, z, 0.0, std::erfc(std::abs(z) / std::sqrt(2.0)), alpha, note.str()};
