@@ -30,6 +30,7 @@ std::ostream& operator<<(std::ostream& out, const TestReport& r) {
             : r.rejected() ? "rejected"
                            : "not carried out");
     if (!r.note.empty()) out << " (" << r.note << ")";
+    if (!r.map.empty()) out << "\n" << r.map;
     out.flags(flags);
     out.precision(precision);
     return out;
@@ -74,9 +75,12 @@ double regularized_gamma_q(double a, double x) {
 // ANCHOR_END: gamma-q-impl
 
 // ANCHOR: chi-square-impl
-TestReport chi_square_test(std::span<const double> observed, std::span<const double> expected, double alpha,
-                           double min_expected) {
+namespace {
+
+// Pearson's statistic and its p-value, without the map.
+TestReport pearson_test(std::span<const double> observed, std::span<const double> expected, double alpha) {
     const std::string name = "chi-square";
+    constexpr double min_expected = 5.0;
     if (observed.size() != expected.size())
         return invalid(name, alpha, "observed and expected differ in size");
     std::vector<std::size_t> order;
@@ -98,7 +102,7 @@ TestReport chi_square_test(std::span<const double> observed, std::span<const dou
     std::stable_sort(order.begin(), order.end(),
                      [&](std::size_t i, std::size_t j) { return expected[i] < expected[j]; });
     // Smallest cells first: pool them until the pool's expected count reaches
-    // min_expected. A pool still short at the end joins the last term.
+    // 5. A pool still short at the end joins the last term.
     struct Term {
         double observed = 0.0, expected = 0.0;
     };
@@ -130,6 +134,16 @@ TestReport chi_square_test(std::span<const double> observed, std::span<const dou
         statistic += (t.observed - t.expected) * (t.observed - t.expected) / t.expected;
     const double dof = static_cast<double>(terms.size() - 1);
     return {name, statistic, dof, chi_square_upper_tail(statistic, dof), alpha, note.str()};
+}
+
+}  // namespace
+
+TestReport chi_square_test(std::span<const double> observed, std::span<const double> expected, double alpha,
+                           int columns) {
+    TestReport report = pearson_test(observed, expected, alpha);
+    if (columns > 0 && observed.size() == expected.size())
+        report.map = deviation_map(observed, expected, columns);
+    return report;
 }
 // ANCHOR_END: chi-square-impl
 

@@ -22,7 +22,8 @@ struct TestReport {
     double dof = 0.0;  // degrees of freedom, 0 where the test has none
     double p = 0.0;
     double alpha = 0.0;
-    std::string note;  // sample count, cells pooled, what went wrong
+    std::string note;      // sample count, cells pooled, what went wrong
+    std::string map = {};  // for counts on a grid: where they miss (deviation_map)
 
     bool passed() const { return p >= alpha; }
     bool rejected() const { return p < alpha; }
@@ -43,10 +44,11 @@ inline double chi_square_upper_tail(double x, double dof) { return regularized_g
 // ANCHOR: chi-square
 // Pearson's chi-square test of observed counts against expected counts
 // (N times each cell's probability). Cells are sorted by expected count and
-// those under min_expected are pooled until the pool reaches it; a sample
-// in a cell of expected count 0 rejects the sampler outright.
+// those under 5 are pooled until the pool reaches 5; a sample in a cell of
+// expected count 0 rejects the sampler outright. For counts on a grid, give
+// its row length as `columns`, and the report carries the deviation map.
 TestReport chi_square_test(std::span<const double> observed, std::span<const double> expected, double alpha,
-                           double min_expected = 5.0);
+                           int columns = 0);
 // ANCHOR_END: chi-square
 
 // ANCHOR: deviation-map

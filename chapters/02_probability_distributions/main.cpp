@@ -170,8 +170,8 @@ TEST_CASE("the remapped xi is uniform and independent of the event") {
     mc::Pcg32 rng(2024, 2);
     const int n = 200000, bins = 10;
     const std::vector<double> table = reuse_table(cdf, mc::remap_discrete, rng, n, bins);
-    const mc::TestReport r = mc::chi_square_test(table, expected_table(n, bins), family_level());
-    CHECK_MESSAGE(r.passed(), r << "\n" << mc::deviation_map(table, expected_table(n, bins), bins));
+    const mc::TestReport r = mc::chi_square_test(table, expected_table(n, bins), family_level(), bins);
+    CHECK_MESSAGE(r.passed(), r);
 }
 
 TEST_CASE("negative control: a CDF off by one event is rejected") {
@@ -336,8 +336,8 @@ TEST_SUITE("exercise") {
                 observed[k] += 1.0;
         }
         CHECK(outside == 0);
-        const mc::TestReport r = mc::chi_square_test(observed, expected, mc::family_alpha);
-        CHECK_MESSAGE(r.passed(), r << "\n" << mc::deviation_map(observed, expected, sky_columns));
+        const mc::TestReport r = mc::chi_square_test(observed, expected, mc::family_alpha, sky_columns);
+        CHECK_MESSAGE(r.passed(), r);
     }
 }
 

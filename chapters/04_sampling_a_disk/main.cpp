@@ -4,6 +4,7 @@
 // concentric map, which sends the strata of the square to compact pieces.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -108,51 +109,34 @@ struct RadiusLaw {
 // against its own law) share the family level.
 constexpr int family_size = 10;
 
+// The chi-square test of a sampler's counts in the grid x grid cells, from
+// stream `stream` of seed 2024; its deviation map has a row per ring of r^2.
+mc::TestReport cell_test(DiskMap sample, DiskInverse invert, std::uint64_t stream, double alpha) {
+    mc::Pcg32 rng(2024, stream);
+    const CellCounts c = cell_counts(sample, invert, rng, sample_count, grid);
+    return mc::chi_square_test(c.observed, c.expected, alpha, grid);
+}
+
 TEST_CASE("the right samplers fill cells of equal area equally") {
     const double alpha = mc::sidak_alpha(mc::family_alpha, family_size);
-    mc::Pcg32 rng(2024, 1);
-    const CellCounts polar =
-        cell_counts(mc::sample_disk_polar, mc::invert_disk_polar, rng, sample_count, grid);
-    const mc::TestReport polar_report = mc::chi_square_test(polar.observed, polar.expected, alpha);
-    CHECK_MESSAGE(polar_report.passed(), polar_report
-                                             << "\n"
-                                             << mc::deviation_map(polar.observed, polar.expected, grid));
-
-    mc::Pcg32 rng2(2024, 2);
-    const CellCounts concentric =
-        cell_counts(mc::sample_disk_concentric, mc::invert_disk_polar, rng2, sample_count, grid);
-    const mc::TestReport concentric_report =
-        mc::chi_square_test(concentric.observed, concentric.expected, alpha);
-    CHECK_MESSAGE(concentric_report.passed(),
-                  concentric_report << "\n"
-                                    << mc::deviation_map(concentric.observed, concentric.expected, grid));
-
+    const mc::TestReport polar = cell_test(mc::sample_disk_polar, mc::invert_disk_polar, 1, alpha);
+    CHECK_MESSAGE(polar.passed(), polar);
+    const mc::TestReport concentric = cell_test(mc::sample_disk_concentric, mc::invert_disk_polar, 2, alpha);
+    CHECK_MESSAGE(concentric.passed(), concentric);
     // The concentric map's own strata hold equal shares of uniform points too.
-    mc::Pcg32 rng3(2024, 3);
-    const CellCounts strata =
-        cell_counts(mc::sample_disk_polar, mc::invert_disk_concentric, rng3, sample_count, grid);
-    const mc::TestReport strata_report = mc::chi_square_test(strata.observed, strata.expected, alpha);
-    CHECK_MESSAGE(strata_report.passed(), strata_report
-                                              << "\n"
-                                              << mc::deviation_map(strata.observed, strata.expected, grid));
+    const mc::TestReport strata = cell_test(mc::sample_disk_polar, mc::invert_disk_concentric, 3, alpha);
+    CHECK_MESSAGE(strata.passed(), strata);
 }
 
 TEST_CASE("the wrong sampler and the subtle bug are rejected") {
-    mc::Pcg32 rng(2024, 4);
-    const CellCounts wrong = cell_counts(sample_disk_wrong, mc::invert_disk_polar, rng, sample_count, grid);
-    const mc::TestReport wrong_report = mc::chi_square_test(wrong.observed, wrong.expected, 1e-12);
-    CHECK_MESSAGE(wrong_report.rejected(), wrong_report);
+    const mc::TestReport wrong = cell_test(sample_disk_wrong, mc::invert_disk_polar, 4, 1e-12);
+    CHECK_MESSAGE(wrong.rejected(), wrong);
     // Where it misses: a row of the map is a ring of equal area, inner rings
     // first. The innermost holds far too many samples, the outermost far too few.
-    const std::string map = mc::deviation_map(wrong.observed, wrong.expected, grid);
-    CHECK(map.substr(0, grid) == std::string(grid, '#'));
-    CHECK(map.substr((grid - 1) * (grid + 1), grid) == std::string(grid, '='));
-
-    mc::Pcg32 rng2(2024, 5);
-    const CellCounts subtle =
-        cell_counts(sample_disk_subtle, mc::invert_disk_polar, rng2, sample_count, grid);
-    const mc::TestReport subtle_report = mc::chi_square_test(subtle.observed, subtle.expected, 1e-12);
-    CHECK_MESSAGE(subtle_report.rejected(), subtle_report);
+    CHECK(wrong.map.substr(0, grid) == std::string(grid, '#'));
+    CHECK(wrong.map.substr((grid - 1) * (grid + 1), grid) == std::string(grid, '='));
+    const mc::TestReport subtle = cell_test(sample_disk_subtle, mc::invert_disk_polar, 5, 1e-12);
+    CHECK_MESSAGE(subtle.rejected(), subtle);
 }
 
 TEST_CASE("mean radius 2/3 or 1/2 and a quarter or a half inside r = 1/2") {

@@ -153,8 +153,8 @@ TEST_CASE("the disk by rejection is uniform") {
     const std::vector<double> observed = grid_counts(square, n_phi, n_r2);
     const double area = pi / observed.size();
     const std::vector<double> expected(observed.size(), n * mc::disk_pdf({0.0, 0.0}) * area);
-    const mc::TestReport r = mc::chi_square_test(observed, expected, family_level());
-    CHECK_MESSAGE(r.passed(), r << "\n" << mc::deviation_map(observed, expected, n_r2));
+    const mc::TestReport r = mc::chi_square_test(observed, expected, family_level(), n_r2);
+    CHECK_MESSAGE(r.passed(), r);
 }
 // ANCHOR_END: tests-disk
 
@@ -196,8 +196,8 @@ SphereCounts sphere_counts(Sampler sample, int n) {
 TEST_CASE("directions by rejection are uniform on the sphere") {
     mc::Pcg32 rng(2024, 4);
     const SphereCounts c = sphere_counts([&] { return mc::sample_sphere_rejection(rng).value; }, 200000);
-    const mc::TestReport r = mc::chi_square_test(c.observed, c.expected, family_level());
-    CHECK_MESSAGE(r.passed(), r << "\n" << mc::deviation_map(c.observed, c.expected, n_z));
+    const mc::TestReport r = mc::chi_square_test(c.observed, c.expected, family_level(), n_z);
+    CHECK_MESSAGE(r.passed(), r);
 }
 
 TEST_CASE("a normalised cube point is not a uniform direction") {
@@ -363,8 +363,8 @@ TEST_SUITE("exercise") {
         const mc::TestReport rate = mc::binomial_test(n, candidates, 0.75, alpha);
         CHECK_MESSAGE(rate.passed(), rate);
         const std::vector<double> expected(observed.size(), static_cast<double>(n) / observed.size());
-        const mc::TestReport r = mc::chi_square_test(observed, expected, alpha);
-        CHECK_MESSAGE(r.passed(), r << "\n" << mc::deviation_map(observed, expected, n_s * n_t));
+        const mc::TestReport r = mc::chi_square_test(observed, expected, alpha, n_s * n_t);
+        CHECK_MESSAGE(r.passed(), r);
     }
 }
 
