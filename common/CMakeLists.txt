@@ -7,10 +7,12 @@ add_library(mc STATIC
   cli.cpp
   output.cpp
   goodness_of_fit.cpp
+  render.cpp
 )
 target_include_directories(mc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(mc SYSTEM PRIVATE ${MCBOOK_STB_INCLUDE_DIR})
-target_link_libraries(mc PUBLIC glm::glm mcbook_flags)
+find_package(Threads REQUIRED)
+target_link_libraries(mc PUBLIC glm::glm Threads::Threads mcbook_flags)
 target_compile_definitions(mc PRIVATE MCBOOK_FONT="${MCBOOK_FONT}")
 
 # The chapter runner: doctest's implementation and the shared main logic.

@@ -115,6 +115,12 @@ inline Camera look_at(const dvec3& eye, const dvec3& target, double vertical_fov
     const double half = std::tan(0.5 * vertical_fov_degrees * std::numbers::pi / 180.0);
     return {eye, forward, right * half * aspect, up * half};
 }
+
+// The view of the shadow scene that every chapter draws: from in front of the
+// blocker and above the light, looking down at the shadow.
+inline Camera shadow_scene_camera(double aspect = 4.0 / 3.0) {
+    return look_at({1.2, -4.6, 2.7}, {0.35, 0.15, 0.35}, 38.0, aspect);
+}
 // ANCHOR_END: camera
 
 enum class Surface { none, floor, light, blocker };

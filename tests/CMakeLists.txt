@@ -11,6 +11,7 @@ add_executable(common_tests
   test_scene.cpp
   test_sampling.cpp
   test_goodness_of_fit.cpp
+  test_render.cpp
   test_book.cpp
 )
 target_link_libraries(common_tests PRIVATE mc book doctest::doctest)

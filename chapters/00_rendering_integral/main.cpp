@@ -11,6 +11,7 @@
 
 #include "chapter.h"
 #include "plot.h"
+#include "render.h"
 #include "scene.h"
 
 namespace {
@@ -173,24 +174,20 @@ glm::dvec2 project(const mc::Camera& camera, const dvec3& p, int width, int heig
     return {0.5 * (u + 1.0) * width, 0.5 * (1.0 - v) * height};
 }
 
-const mc::Camera camera = mc::look_at({1.2, -4.6, 2.7}, {0.35, 0.15, 0.35}, 38.0, 4.0 / 3.0);
+const mc::Camera camera = mc::shadow_scene_camera();
 
 // The floor's irradiance, exactly, from Lambert's formula over the visible
 // part of the light; the blocker's top sees all of the light.
 mc::Image render_scene(int width, int height) {
-    const double exposure = 1.0 / (1.15 * lambert({0.0, 0.0, 0.0}));
+    const double exposure = mc::shadow_scene_exposure(scene);
     mc::Image image(width, height);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const mc::Hit hit = mc::first_hit(scene, camera.ray((x + 0.5) / width, (y + 0.5) / height));
-            mc::Color c = mc::srgb8(40, 44, 52);  // background
-            if (hit.surface == mc::Surface::light) c = mc::srgb8(255, 250, 225);
-            if (hit.surface == mc::Surface::floor)
-                c = mc::Color(float(exposure * mc::shadowed_irradiance(scene, hit.point)));
-            if (hit.surface == mc::Surface::blocker)
-                c = mc::srgb8(90, 140, 200) *
-                    float(0.25 * exposure * (hit.normal.z > 0 ? lambert(hit.point) : 0.0));
-            image.at(x, y) = c;
+            double e = 0.0;
+            if (hit.surface == mc::Surface::floor) e = mc::shadowed_irradiance(scene, hit.point);
+            if (hit.surface == mc::Surface::blocker && hit.normal.z > 0) e = lambert(hit.point);
+            image.at(x, y) = mc::shade(hit.surface, e, exposure);
         }
     return image;
 }

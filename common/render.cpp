@@ -1,0 +1,89 @@
+#include "render.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include <unistd.h>
+
+namespace mc {
+
+namespace {
+
+// Progress on stderr, for renders long enough to wonder about: nothing in the
+// first second, nothing when stderr is not a terminal, and the line is
+// cleared at the end. Only the thread that calls render() reports.
+class Progress {
+public:
+    explicit Progress(int rows) : rows_(rows), start_(Clock::now()), last_(start_) {}
+
+    void report(int rows_done) {
+        if (!terminal_) return;
+        const auto now = Clock::now();
+        if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(200)) return;
+        last_ = now;
+        shown_ = true;
+        std::fprintf(stderr, "\rrendering: %3d%%", 100 * rows_done / rows_);
+        std::fflush(stderr);
+    }
+    ~Progress() {
+        if (shown_) std::fprintf(stderr, "\r               \r");
+    }
+
+private:
+    using Clock = std::chrono::steady_clock;
+    int rows_;
+    Clock::time_point start_, last_;
+    bool terminal_ = isatty(STDERR_FILENO) != 0;
+    bool shown_ = false;
+};
+
+}  // namespace
+
+Rendering render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+    if (settings.width < 1 || settings.height < 1 || settings.eye_rays < 1 || settings.shadow_rays < 1 ||
+        settings.threads < 1)
+        throw std::invalid_argument("render: sizes, ray counts and threads must be at least 1");
+    const PixelRect region = settings.region.value_or(PixelRect{0, 0, settings.width, settings.height});
+    if (region.x0 < 0 || region.y0 < 0 || region.x1 > settings.width || region.y1 > settings.height ||
+        region.x0 >= region.x1 || region.y0 >= region.y1)
+        throw std::invalid_argument("render: the region must be a non-empty part of the image");
+
+    Rendering result;
+    result.image = Image(settings.width, settings.height);
+    result.irradiance.assign(static_cast<std::size_t>(settings.width) * settings.height, 0.0);
+
+    // Each thread takes the next row not yet taken, until none are left.
+    std::atomic<int> next_row{region.y0};
+    std::atomic<int> rows_done{0};
+    std::mutex count_mutex;
+    Progress progress(region.y1 - region.y0);
+    auto work = [&](bool reports) {
+        RayCount rays;
+        for (int y; (y = next_row.fetch_add(1)) < region.y1;) {
+            for (int x = region.x0; x < region.x1; ++x) {
+                const Pixel pixel = render_pixel(scene, camera, settings, x, y, rays);
+                result.image.at(x, y) = pixel.color;
+                result.irradiance[static_cast<std::size_t>(y) * settings.width + x] = pixel.irradiance;
+            }
+            const int done = rows_done.fetch_add(1) + 1;
+            if (reports) progress.report(done);
+        }
+        const std::lock_guard lock(count_mutex);
+        result.rays += rays;
+    };
+
+    const int helpers = std::min(settings.threads, region.y1 - region.y0) - 1;
+    std::vector<std::jthread> threads;
+    threads.reserve(static_cast<std::size_t>(helpers));
+    for (int t = 0; t < helpers; ++t) threads.emplace_back(work, false);
+    work(true);
+    threads.clear();  // joins
+    return result;
+}
+
+}  // namespace mc
