@@ -276,4 +276,17 @@ TestReport binomial_test(std::int64_t successes, std::int64_t trials, double p, 
 }
 // ANCHOR_END: binomial-test-impl
 
+// ANCHOR: z-test-impl
+TestReport z_test(std::string_view what, double measured, double expected, double se, double alpha) {
+    const std::string name = "z-test of the " + std::string(what);
+    if (!(se > 0.0) || !std::isfinite(se) || !std::isfinite(measured) || !std::isfinite(expected))
+        return invalid(name, alpha, "needs a finite measurement and expectation and a standard error > 0");
+    std::ostringstream note;
+    note.precision(6);
+    note << what << " " << measured << ", expected " << expected << ", se " << se;
+    const double z = (measured - expected) / se;
+    return {name, z, 0.0, std::erfc(std::abs(z) / std::sqrt(2.0)), alpha, note.str()};
+}
+// ANCHOR_END: z-test-impl
+
 }  // namespace mc

@@ -7,6 +7,7 @@
 #include <iosfwd>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace mc {
@@ -91,5 +92,13 @@ TestReport kolmogorov_smirnov_two_sample_test(std::vector<double> a, std::vector
 // approximation to the binomial, z = (k - n p) / sqrt(n p (1 - p)), two-sided.
 TestReport binomial_test(std::int64_t successes, std::int64_t trials, double p, double alpha);
 // ANCHOR_END: binomial-test
+
+// ANCHOR: z-test
+// Is a measured mean or variance consistent with the value expected of it?
+// z = (measured - expected) / se, two-sided against the normal law, which a
+// mean or variance of many independent values follows closely. `what` names
+// the quantity in the report ("mean", "variance", "slope").
+TestReport z_test(std::string_view what, double measured, double expected, double se, double alpha);
+// ANCHOR_END: z-test
 
 }  // namespace mc

@@ -2,8 +2,10 @@
 // Statistics the chapters measure with: the running mean and variance of a
 // stream of samples (Welford 1962), standard errors, and the normal quantiles
 // that turn a significance level into a tolerance.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <span>
 
 namespace mc {
 
@@ -26,6 +28,39 @@ struct RunningStats {
     double standard_error() const { return std::sqrt(variance() / static_cast<double>(count)); }
 };
 // ANCHOR_END: running-stats
+
+// ANCHOR: sample-moments
+// The moments of a set of independent values that tests of a measured mean or
+// variance need: the standard error of the mean, sqrt(s^2 / n), and of the
+// variance, sqrt((mu4 - s^4) / n), with mu4 the fourth central moment
+// (GUIDE section 5; it must be finite).
+struct SampleMoments {
+    double count = 0.0;
+    double mean = 0.0;
+    double variance = 0.0;  // with n - 1 in the denominator
+    double mu4 = 0.0;
+
+    double standard_error() const { return std::sqrt(variance / count); }
+    double variance_standard_error() const {
+        return std::sqrt(std::max(0.0, mu4 - variance * variance) / count);
+    }
+};
+
+inline SampleMoments sample_moments(std::span<const double> ys) {
+    SampleMoments m;
+    m.count = static_cast<double>(ys.size());
+    for (const double y : ys) m.mean += y;
+    m.mean /= m.count;
+    for (const double y : ys) {
+        const double d2 = (y - m.mean) * (y - m.mean);
+        m.variance += d2;
+        m.mu4 += d2 * d2;
+    }
+    m.variance /= m.count - 1.0;
+    m.mu4 /= m.count;
+    return m;
+}
+// ANCHOR_END: sample-moments
 
 // The probability that a standard normal variable exceeds |z| in either
 // direction: 2 (1 - Phi(|z|)).

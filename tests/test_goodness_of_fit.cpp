@@ -281,3 +281,39 @@ TEST_CASE("a pdf a few percent off is caught by its integral, not by chi-square"
     CHECK(scaled_rejections < seeds / 4);
 }
 // ANCHOR_END: normalisation-blind
+
+TEST_CASE("the z-test of a mean or a variance") {
+    const mc::TestReport r = mc::z_test("mean", 1.196, 1.0, 0.1, 0.01);
+    CHECK(r.statistic == doctest::Approx(1.96));
+    CHECK(r.p == doctest::Approx(0.05).epsilon(1e-3));
+    CHECK(r.passed());
+    CHECK(mc::z_test("mean", 1.3, 1.0, 0.1, 0.01).rejected());
+    // No standard error, no test: neither passed nor rejected.
+    CHECK_FALSE(mc::z_test("mean", 1.0, 1.0, 0.0, 0.01).passed());
+    CHECK_FALSE(mc::z_test("mean", 1.0, 1.0, 0.0, 0.01).rejected());
+    CHECK_FALSE(mc::z_test("variance", NAN, 1.0, 0.1, 0.01).passed());
+}
+
+TEST_CASE("over 200 seeds z-tests of a right mean and variance reject 5 percent at 0.05") {
+    // The mean of 400 uniforms against 1/2 and their variance against 1/12,
+    // each with the standard error measured from the same values; and the
+    // variance against the wrong 1/10, which the test must see.
+    const int seeds = 200;
+    const double alpha = mc::sidak_alpha(mc::family_alpha, 2);
+    int mean_05 = 0, variance_05 = 0, wrong_05 = 0;
+    for (int seed = 0; seed < seeds; ++seed) {
+        mc::Pcg32 rng(seed, 8);
+        std::vector<double> ys(400);
+        for (double& y : ys) y = mc::uniform_double(rng);
+        const mc::SampleMoments m = mc::sample_moments(ys);
+        mean_05 += mc::z_test("mean", m.mean, 0.5, m.standard_error(), 0.05).rejected();
+        variance_05 +=
+            mc::z_test("variance", m.variance, 1.0 / 12, m.variance_standard_error(), 0.05).rejected();
+        wrong_05 +=
+            mc::z_test("variance", m.variance, 1.0 / 10, m.variance_standard_error(), 0.05).rejected();
+    }
+    const mc::TestReport checks[] = {mc::binomial_test(mean_05, seeds, 0.05, alpha),
+                                     mc::binomial_test(variance_05, seeds, 0.05, alpha)};
+    for (const mc::TestReport& r : checks) CHECK_MESSAGE(r.passed(), r);
+    CHECK(wrong_05 >= seeds * 9 / 10);
+}

@@ -35,3 +35,17 @@ TEST_CASE("sidak splits the family level") {
     CHECK(a < 1.001e-4);
     CHECK(mc::sidak_alpha(0.05, 1) == doctest::Approx(0.05).epsilon(1e-12));
 }
+
+TEST_CASE("sample moments give the standard errors of a mean and of a variance") {
+    const std::vector<double> ys{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 8.0};
+    const mc::SampleMoments m = mc::sample_moments(ys);
+    CHECK(m.count == 8.0);
+    CHECK(m.mean == doctest::Approx(1.0).epsilon(1e-15));
+    CHECK(m.variance == doctest::Approx(8.0).epsilon(1e-15));  // (7 + 49) / 7
+    CHECK(m.mu4 == doctest::Approx(301.0).epsilon(1e-15));     // (7 + 2401) / 8
+    CHECK(m.standard_error() == doctest::Approx(1.0).epsilon(1e-15));
+    CHECK(m.variance_standard_error() == doctest::Approx(std::sqrt((301.0 - 64.0) / 8)).epsilon(1e-15));
+    // For a handful of values mu4 - s^4 can come out negative: the error is then 0, not NaN.
+    const std::vector<double> few{1.0, 2.0, 3.0, 4.0};
+    CHECK(mc::sample_moments(few).variance_standard_error() == 0.0);
+}

@@ -137,44 +137,18 @@ std::vector<double> estimates(const std::function<double(mc::Pcg32&, int)>& esti
     return fs;
 }
 
-// Sample mean, variance (with R - 1) and fourth central moment.
-struct Spread {
-    double mean = 0.0, variance = 0.0, mu4 = 0.0;
-};
-Spread spread(std::span<const double> ys) {
-    const double r = static_cast<double>(ys.size());
-    Spread s;
-    for (const double y : ys) s.mean += y / r;
-    for (const double y : ys) {
-        const double d2 = (y - s.mean) * (y - s.mean);
-        s.variance += d2 / (r - 1);
-        s.mu4 += d2 * d2 / r;
-    }
-    return s;
-}
-
-// Is the mean of R estimates consistent with the exact value? z = (mean -
-// exact) / SE with SE = s / sqrt(R), two-sided, by the normal law of the mean.
+// Is the mean of R estimates consistent with the exact value? Its standard
+// error is s / sqrt(R), with s measured from the estimates themselves.
 mc::TestReport mean_test(std::span<const double> fs, double exact, double alpha) {
-    const Spread s = spread(fs);
-    const double se = std::sqrt(s.variance / fs.size()), z = (s.mean - exact) / se;
-    std::ostringstream note;
-    note.precision(6);
-    note << "mean " << s.mean << ", exact " << exact << ", SE " << se << ", R = " << fs.size();
-    return {"z-test of the mean", z, 0.0, mc::normal_two_sided_p(z), alpha, note.str()};
+    const mc::SampleMoments m = mc::sample_moments(fs);
+    return mc::z_test("mean", m.mean, exact, m.standard_error(), alpha);
 }
 
 // Is their variance consistent with the predicted one? The standard error of a
 // sample variance is sqrt((mu4 - s^4) / R), from the measured mu4.
 mc::TestReport variance_test(std::span<const double> fs, double predicted, double alpha) {
-    const Spread s = spread(fs);
-    const double se = std::sqrt((s.mu4 - s.variance * s.variance) / fs.size());
-    const double z = (s.variance - predicted) / se;
-    std::ostringstream note;
-    note.precision(6);
-    note << "variance " << s.variance << ", predicted " << predicted << ", SE " << se
-         << ", R = " << fs.size();
-    return {"z-test of the variance", z, 0.0, mc::normal_two_sided_p(z), alpha, note.str()};
+    const mc::SampleMoments m = mc::sample_moments(fs);
+    return mc::z_test("variance", m.variance, predicted, m.variance_standard_error(), alpha);
 }
 // ANCHOR_END: mean-test
 
