@@ -1,0 +1,475 @@
+// Chapter 8: variance.
+// The variance of one sample and of the mean of N samples, for the x^2
+// estimator and for a pixel in the penumbra of the shadow scene, measured
+// against V/N; and the sample variance itself, with n - 1 or with n.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "chapter.h"
+#include "goodness_of_fit.h"
+#include "plot.h"
+#include "render.h"
+#include "stats.h"
+
+namespace {
+
+using glm::dvec3;
+
+// ANCHOR: x-squared
+// The estimator of the integral of x^2 over [0,1) from uniform samples: one
+// sample is Y = f(x)/p(x) = x^2, with E[Y] = 1/3, E[Y^2] = 1/5, V[Y] = 1/5 -
+// 1/9 = 4/45, and the fourth central moment mu4 = E[(Y - 1/3)^4] = 16/945.
+double x_squared_sample(mc::Pcg32& rng) {
+    const double x = mc::uniform_double(rng);
+    return x * x;
+}
+constexpr double x_squared_mean = 1.0 / 3.0, x_squared_variance = 4.0 / 45.0, x_squared_mu4 = 16.0 / 945.0;
+
+// The estimate from N samples: their mean.
+double x_squared_estimate(int n, mc::Pcg32& rng) {
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += x_squared_sample(rng);
+    return sum / n;
+}
+// ANCHOR_END: x-squared
+
+// ANCHOR: variance-curve
+// N on a logarithmic grid, two points a decade.
+const std::vector<int> sample_counts{1, 3, 10, 30, 100, 300, 1000, 3000, 10000};
+
+// The variance of the mean of N samples for each N of the grid, from R
+// repetitions of that mean; mean(N, rng) draws fresh random numbers each time.
+struct CurvePoint {
+    int n;
+    mc::SampleMoments v;
+};
+
+template <class Mean>
+std::vector<CurvePoint> variance_curve(Mean mean, int repetitions, mc::Pcg32& rng) {
+    std::vector<CurvePoint> curve;
+    for (const int n : sample_counts) {
+        std::vector<double> means(repetitions);
+        for (double& m : means) m = mean(n, rng);
+        curve.push_back({n, mc::sample_moments(means)});
+    }
+    return curve;
+}
+// ANCHOR_END: variance-curve
+
+// ANCHOR: fit
+// The straight line through (log N, log V) by weighted least squares, each
+// point weighted by 1 / se(log V)^2, where se(log V) = se(V) / V. If the
+// points are independent, the slope's standard error is 1 / sqrt(S_xx).
+struct LineFit {
+    double slope, slope_se, intercept;
+};
+
+LineFit fit_log_log(std::span<const CurvePoint> curve) {
+    double sw = 0.0, sx = 0.0, sy = 0.0;
+    for (const CurvePoint& p : curve) {
+        const double w = std::pow(p.v.variance / p.v.variance_standard_error(), 2);
+        sw += w, sx += w * std::log(p.n), sy += w * std::log(p.v.variance);
+    }
+    const double x_mean = sx / sw, y_mean = sy / sw;
+    double sxx = 0.0, sxy = 0.0;
+    for (const CurvePoint& p : curve) {
+        const double w = std::pow(p.v.variance / p.v.variance_standard_error(), 2),
+                     dx = std::log(p.n) - x_mean;
+        sxx += w * dx * dx, sxy += w * dx * (std::log(p.v.variance) - y_mean);
+    }
+    const double slope = sxy / sxx;
+    return {slope, 1.0 / std::sqrt(sxx), y_mean - slope * x_mean};
+}
+// ANCHOR_END: fit
+
+// ANCHOR: penumbra-pixel
+// A pixel in the penumbra of chapter 7's render: one sample is one eye ray
+// jittered within the pixel and one shadow ray from where it meets the floor.
+const mc::Scene scene = mc::shadow_scene();
+const mc::Camera camera = mc::shadow_scene_camera();
+constexpr int image_width = 360, image_height = 270, pixel_x = 180, pixel_y = 192;
+
+// 64 random bits, to seed a generator.
+std::uint64_t next_seed(mc::Pcg32& rng) {
+    const std::uint64_t high = rng.next_u32();
+    return high << 32u | rng.next_u32();
+}
+
+// The pixel's mean of N samples, with fresh seeds for the jitter and the light.
+double pixel_mean(int n, mc::Pcg32& rng, mc::RayCount& rays) {
+    mc::RenderSettings s;
+    s.width = image_width, s.height = image_height;
+    s.eye_rays = n, s.shadow_rays = 1;
+    s.seed = next_seed(rng);
+    s.shadow_seed = next_seed(rng);
+    return mc::render_pixel(scene, camera, s, pixel_x, pixel_y, rays).irradiance;
+}
+// ANCHOR_END: penumbra-pixel
+
+// ANCHOR: correlated
+// Two "means" whose samples are not independent. The first uses one sample N
+// times: its variance is V for every N. The second uses each sample twice, as
+// a stream that repeats itself: 2V/N for even N, (2 - 1/N) V/N for odd N.
+double reused_sample_mean(int n, mc::Pcg32& rng) {
+    const double y = x_squared_sample(rng);
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += y;
+    return sum / n;
+}
+
+double repeated_pairs_mean(int n, mc::Pcg32& rng) {
+    double sum = 0.0, y = 0.0;
+    for (int i = 0; i < n; ++i) {
+        if (i % 2 == 0) y = x_squared_sample(rng);
+        sum += y;
+    }
+    return sum / n;
+}
+// ANCHOR_END: correlated
+
+// ANCHOR: plug-in-variance
+// The definition applied to the samples as they stand: E[Y^2] - E[Y]^2 with
+// each expectation replaced by an average. It divides by n, not n - 1.
+double plug_in_variance(std::span<const double> ys) {
+    double sum = 0.0, squares = 0.0;
+    for (const double y : ys) sum += y, squares += y * y;
+    const double n = static_cast<double>(ys.size());
+    return squares / n - (sum / n) * (sum / n);
+}
+
+// The standard deviation of the (n - 1) sample variance of n samples of x^2:
+// V[s^2] = (mu4 - sigma^4 (n - 3) / (n - 1)) / n.
+double sample_variance_sd(int n) {
+    const double sigma4 = x_squared_variance * x_squared_variance;
+    return std::sqrt((x_squared_mu4 - sigma4 * (n - 3) / (n - 1)) / n);
+}
+
+// The mean and spread of a variance estimator over many trials of n x^2 samples.
+template <class Estimator>
+mc::RunningStats over_trials(Estimator estimator, int n, int trials, mc::Pcg32& rng) {
+    mc::RunningStats stats;
+    std::vector<double> ys(n);
+    for (int t = 0; t < trials; ++t) {
+        for (double& y : ys) y = x_squared_sample(rng);
+        stats.add(estimator(std::span<const double>(ys)));
+    }
+    return stats;
+}
+// ANCHOR_END: plug-in-variance
+
+// The chapter's family: 5 tests of the properties, a slope and 9 intercepts
+// per curve, the pixel's mean, the bias of the plug-in variance, and exercise 8.1.
+constexpr int family_size = 5 + 2 * 10 + 1 + 1 + 1;
+double family_level() { return mc::sidak_alpha(mc::family_alpha, family_size); }
+
+constexpr int repetitions = 400;  // of each N-sample mean
+
+// ANCHOR: tests-properties
+TEST_CASE("the moments of the x^2 estimator by quadrature") {
+    // E[(Y - 1/3)^k] for k = 1, 2, 4 by the midpoint rule: 0, 4/45 and 16/945.
+    auto central_moment = [](int k) {
+        double sum = 0.0;
+        for (int i = 0; i < 100000; ++i) sum += std::pow(std::pow((i + 0.5) / 100000, 2) - 1.0 / 3.0, k);
+        return sum / 100000;
+    };
+    CHECK(std::abs(central_moment(1)) <= 1e-10);
+    CHECK(std::abs(central_moment(2) - x_squared_variance) <= 1e-10);
+    CHECK(std::abs(central_moment(4) - x_squared_mu4) <= 1e-10);
+}
+
+TEST_CASE("one sample of the x^2 estimator has variance 4/45") {
+    const double alpha = family_level(), sigma4 = x_squared_variance * x_squared_variance;
+    const int n = 200000;
+    mc::Pcg32 rng(2024, 1);
+    std::vector<double> ys(n), scaled(n);
+    for (double& y : ys) y = x_squared_sample(rng);
+    const double v = mc::sample_moments(ys).variance, se = std::sqrt((x_squared_mu4 - sigma4) / n);
+    const mc::TestReport r = mc::z_test("variance", v, x_squared_variance, se, alpha);
+    CHECK_MESSAGE(r.passed(), r);
+    // V[aY] = a^2 V[Y], from fresh samples, and not a V[Y]; on the same samples it is exact.
+    const double a = 3.0;
+    for (double& y : scaled) y = a * x_squared_sample(rng);
+    const double va = mc::sample_moments(scaled).variance;
+    const mc::TestReport right = mc::z_test("variance", va, a * a * x_squared_variance, a * a * se, alpha);
+    const mc::TestReport wrong = mc::z_test("variance", va, a * x_squared_variance, a * a * se, 1e-12);
+    CHECK_MESSAGE(right.passed(), right);
+    CHECK_MESSAGE(wrong.rejected(), wrong);
+    for (std::size_t i = 0; i < ys.size(); ++i) scaled[i] = a * ys[i];
+    CHECK(std::abs(mc::sample_moments(scaled).variance / v - a * a) <= 1e-12);
+}
+
+TEST_CASE("variances add for independent samples and not for Y plus Y") {
+    const double alpha = family_level(), sigma4 = x_squared_variance * x_squared_variance;
+    const int n = 200000;
+    mc::Pcg32 rng(2024, 2);
+    std::vector<double> independent(n), same(n);
+    for (double& s : independent) s = x_squared_sample(rng) + x_squared_sample(rng);
+    for (double& s : same) s = 2.0 * x_squared_sample(rng);  // Y + Y
+    // Y1 + Y2: mu4 = 2 mu4 + 6 sigma^4 and V^2 = 4 sigma^4. 2Y: 16 mu4 and 16 sigma^4.
+    const double se_independent = std::sqrt((2.0 * x_squared_mu4 + 2.0 * sigma4) / n);
+    const double se_same = 4.0 * std::sqrt((x_squared_mu4 - sigma4) / n);
+    const mc::SampleMoments v_independent = mc::sample_moments(independent),
+                            v_same = mc::sample_moments(same);
+    const mc::TestReport sum =
+        mc::z_test("variance", v_independent.variance, 2.0 * x_squared_variance, se_independent, alpha);
+    const mc::TestReport twice =
+        mc::z_test("variance", v_same.variance, 4.0 * x_squared_variance, se_same, alpha);
+    const mc::TestReport added =
+        mc::z_test("variance", v_same.variance, 2.0 * x_squared_variance, se_same, 1e-12);
+    CHECK_MESSAGE(sum.passed(), sum);
+    CHECK_MESSAGE(twice.passed(), twice);
+    CHECK_MESSAGE(added.rejected(), added);
+    // Expectations add whatever the correlation: E[Y + Y] = 2/3.
+    const mc::TestReport mean =
+        mc::z_test("mean", v_same.mean, 2.0 * x_squared_mean, std::sqrt(v_same.variance / n), alpha);
+    CHECK_MESSAGE(mean.passed(), mean);
+}
+// ANCHOR_END: tests-properties
+
+// ANCHOR: tests-curves
+// Slope -1 within z standard errors, and N V(N) = V1 at every N, V1 with standard error se1.
+void check_one_over_n(const std::vector<CurvePoint>& curve, double v1, double se1) {
+    const double alpha = family_level();
+    const LineFit fit = fit_log_log(curve);
+    const mc::TestReport slope = mc::z_test("slope", fit.slope, -1.0, fit.slope_se, alpha);
+    MESSAGE("slope ", fit.slope, " +- ", fit.slope_se, ", intercept exp(a) = ", std::exp(fit.intercept));
+    CHECK_MESSAGE(slope.passed(), slope);
+    for (const CurvePoint& p : curve) {
+        const double se = std::hypot(p.n * p.v.variance_standard_error(), se1);
+        const mc::TestReport r = mc::z_test("N times variance", p.n * p.v.variance, v1, se, alpha);
+        CAPTURE(p.n);
+        CHECK_MESSAGE(r.passed(), r);
+    }
+}
+
+TEST_CASE("the variance of the mean of N x^2 samples is 4/45 over N") {
+    mc::Pcg32 rng(2024, 3);
+    check_one_over_n(variance_curve(x_squared_estimate, repetitions, rng), x_squared_variance, 0.0);
+}
+
+TEST_CASE("the variance of the penumbra pixel falls as V1 over N") {
+    // V1 and the pixel's mean from a large run of single samples, each with its own seeds.
+    const int n1 = 500000;
+    mc::Pcg32 rng(2024, 4);
+    mc::RayCount rays;
+    std::vector<double> ys(n1);
+    for (double& y : ys) y = pixel_mean(1, rng, rays);
+    const mc::SampleMoments v1 = mc::sample_moments(ys);
+    const double mean_se = std::sqrt(v1.variance / n1);
+    MESSAGE("V1 = ", v1.variance, " +- ", v1.variance_standard_error(), ", mean ", v1.mean, " +- ", mean_se);
+    // The pixel's exact value: the irradiance averaged over its area (midpoint
+    // rule, 64 x 64), at points that all lie in the penumbra.
+    double exact = 0.0;
+    int in_penumbra = 0;
+    for (int i = 0; i < 64 * 64; ++i) {
+        const double u = (pixel_x + (i % 64 + 0.5) / 64) / image_width,
+                     v = (pixel_y + (i / 64 + 0.5) / 64) / image_height;
+        const dvec3 x = mc::first_hit(scene, camera.ray(u, v)).point;
+        const double e = mc::shadowed_irradiance(scene, x);
+        in_penumbra += e > 0.0 && e < mc::polygon_irradiance(mc::light_vertices(scene), x, {0, 0, 1}, 1.0);
+        exact += e / (64 * 64);
+    }
+    CHECK(in_penumbra == 64 * 64);
+    const mc::TestReport unbiased = mc::z_test("mean", v1.mean, exact, mean_se, family_level());
+    CHECK_MESSAGE(unbiased.passed(), unbiased);
+    mc::RayCount curve_rays;
+    const auto curve =
+        variance_curve([&](int n, mc::Pcg32& r) { return pixel_mean(n, r, curve_rays); }, repetitions, rng);
+    check_one_over_n(curve, v1.variance, v1.variance_standard_error());
+    // Every eye ray meets the floor facing the light, so it traces one shadow ray.
+    std::uint64_t eye_rays = 0;
+    for (const int n : sample_counts) eye_rays += static_cast<std::uint64_t>(n) * repetitions;
+    CHECK(curve_rays.eye == eye_rays);
+    CHECK(curve_rays.shadow == eye_rays);
+    CHECK(rays.eye == n1);
+    CHECK(rays.shadow == n1);
+    MESSAGE("rays for the curve: ", curve_rays.eye, " eye and ", curve_rays.shadow, " shadow");
+}
+
+TEST_CASE("means of samples that are not independent are caught") {
+    mc::Pcg32 rng(2024, 5);
+    // One sample N times: the variance does not fall at all, slope 0.
+    const LineFit fit = fit_log_log(variance_curve(reused_sample_mean, repetitions, rng));
+    const mc::TestReport slope = mc::z_test("slope", fit.slope, -1.0, fit.slope_se, 1e-12);
+    CHECK_MESSAGE(slope.rejected(), slope);
+    // Each sample twice: N V(N) is 2V for N >= 10. The intercepts N V(N)
+    // against V, in one chi-square over the grid, catch it.
+    double chi2 = 0.0;
+    for (const CurvePoint& p : variance_curve(repeated_pairs_mean, repetitions, rng))
+        chi2 +=
+            std::pow((p.n * p.v.variance - x_squared_variance) / (p.n * p.v.variance_standard_error()), 2);
+    const double dof = static_cast<double>(sample_counts.size());
+    const mc::TestReport level{"chi-square", chi2, dof, mc::chi_square_upper_tail(chi2, dof), 1e-12, ""};
+    CHECK_MESSAGE(level.rejected(), level);
+}
+// ANCHOR_END: tests-curves
+
+// ANCHOR: tests-bias
+TEST_CASE("the plug-in variance of n samples is low by the factor (n - 1)/n") {
+    const int n = 4, trials = 100000;
+    mc::Pcg32 rng(2024, 6);
+    const mc::RunningStats plug_in = over_trials(plug_in_variance, n, trials, rng);
+    const double factor = (n - 1.0) / n, se = factor * sample_variance_sd(n) / std::sqrt(trials);
+    const mc::TestReport low =
+        mc::z_test("mean", plug_in.mean, factor * x_squared_variance, se, family_level());
+    const mc::TestReport unbiased = mc::z_test("mean", plug_in.mean, x_squared_variance, se, 1e-12);
+    CHECK_MESSAGE(low.passed(), low);
+    CHECK_MESSAGE(unbiased.rejected(), unbiased);
+}
+// ANCHOR_END: tests-bias
+
+// ANCHOR: exercise-sample-variance
+// Exercise 8.1: the unbiased sample variance of n >= 2 values,
+// s^2 = sum_i (y_i - mean)^2 / (n - 1).
+double sample_variance(std::span<const double> ys) {
+#if MCBOOK_EXERCISES
+    (void)ys;
+    return 0.0;  // your code here
+#else
+    double mean = 0.0;
+    for (const double y : ys) mean += y;
+    mean /= static_cast<double>(ys.size());
+    double squares = 0.0;
+    for (const double y : ys) squares += (y - mean) * (y - mean);
+    return squares / static_cast<double>(ys.size() - 1);
+#endif
+}
+// ANCHOR_END: exercise-sample-variance
+
+TEST_SUITE("exercise") {
+    TEST_CASE("exercise 8.1 the sample variance with n - 1 is unbiased") {
+        const int n = 4, trials = 100000;
+        mc::Pcg32 rng(2024, 7);
+        const mc::RunningStats s2 = over_trials(sample_variance, n, trials, rng);
+        const mc::TestReport r = mc::z_test("mean", s2.mean, x_squared_variance,
+                                            sample_variance_sd(n) / std::sqrt(trials), family_level());
+        CHECK_MESSAGE(r.passed(), r);
+        // And it is the variance RunningStats keeps, on data of any size and scale.
+        for (int k = 2; k <= 50; ++k) {
+            std::vector<double> data(k);
+            mc::RunningStats stats;
+            for (double& y : data) stats.add(y = 100.0 * mc::uniform_double(rng) - 30.0);
+            CHECK(std::abs(sample_variance(data) - stats.variance()) <= 1e-12 * stats.variance());
+        }
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The figure: (a) variance against N on log-log axes, (b) N V(N) / V1,
+// (c) where the pixel is, (d) its neighbourhood at 1, 4, 16 and 64 eye rays.
+
+// Measured points with bars of two standard errors: V(N), or N V(N) / v1.
+void curve_points(mc::Plot& plot, const std::vector<CurvePoint>& curve, bool times_n_over, double v1,
+                  const mc::Style& style) {
+    std::vector<double> xs, ys;
+    for (const CurvePoint& p : curve) {
+        const double scale = times_n_over ? p.n / v1 : 1.0, y = scale * p.v.variance;
+        const double bar = 2.0 * scale * p.v.variance_standard_error(), n = p.n;
+        plot.line(std::vector{n, n}, std::vector{y - bar, y + bar}, {.color = style.color, .width = 1.5});
+        xs.push_back(n), ys.push_back(y);
+    }
+    plot.points(xs, ys, style);
+}
+
+void draw(mc::ChapterRun& run) {
+    mc::Canvas canvas(1500, 800);
+    canvas.text(20, 34, "Variance: the mean of N independent samples has variance V/N", 22);
+    auto frame = [](int slot) { return mc::Box{10 + 495.0 * slot, 50, 500 + 495.0 * slot, 450}; };
+
+    // The curves, each from its own stream, and the pixel's V1 from single samples.
+    mc::Pcg32 rng_x2 = run.rng(1), rng_pixel = run.rng(2), rng_reused = run.rng(3), rng_pairs = run.rng(4);
+    mc::RayCount rays;
+    std::vector<double> singles(200000);
+    for (double& y : singles) y = pixel_mean(1, rng_pixel, rays);
+    const double v = x_squared_variance, v1 = mc::sample_moments(singles).variance;
+    const auto x2 = variance_curve(x_squared_estimate, repetitions, rng_x2);
+    const auto pixel =
+        variance_curve([&](int n, mc::Pcg32& r) { return pixel_mean(n, r, rays); }, repetitions, rng_pixel);
+    const auto reused = variance_curve(reused_sample_mean, repetitions, rng_reused);
+    const auto pairs = variance_curve(repeated_pairs_mean, repetitions, rng_pairs);
+    // Each curve's theory: V/N, V for the reused sample, (2 - 1/N) V/N for the pairs.
+    const auto over_n = [](double w) { return std::function([w](double n) { return w / n; }); };
+    const std::function<double(double)> theory[] = {
+        over_n(v), over_n(v1), [&](double) { return v; },
+        [&](double n) { return (2.0 - std::fmod(n, 2.0) / n) * v / n; }};
+    const char* names[] = {"x^2", "penumbra pixel", "x^2 one sample reused", "x^2 each sample twice"};
+    const std::vector<CurvePoint>* curves[] = {&x2, &pixel, &reused, &pairs};
+    mc::CsvWriter csv("integrand,N,repetitions,variance,standard_error,theory");
+    for (int k = 0; k < 4; ++k)
+        for (const CurvePoint& p : *curves[k])
+            csv.row(names[k], p.n, repetitions, p.v.variance, p.v.variance_standard_error(), theory[k](p.n));
+    run.save_csv(csv, "ch08_variance.csv");
+
+    const mc::Axis n_axis{0.6, 2e4, "N, samples per estimate", true};
+    const mc::Color blue = mc::palette::blue, red = mc::palette::vermillion, grey = mc::palette::grey;
+    mc::Plot a(canvas, frame(0), n_axis, {1e-7, 0.5, "variance of the N-sample mean", true},
+               "(a) variance falls as V/N");
+    a.function(theory[2], {.color = grey, .width = 1.5, .dashed = true}, 1.0, 1e4);
+    a.function(theory[0], {.color = blue, .width = 1.5}, 1.0, 1e4);
+    a.function(theory[1], {.color = red, .width = 1.5}, 1.0, 1e4);
+    curve_points(a, x2, false, v, {.color = blue, .width = 4, .label = "x²: 4/(45 N)"});
+    curve_points(a, pixel, false, v1, {.color = red, .width = 4, .label = "penumbra pixel: V₁/N"});
+    curve_points(a, reused, false, v, {.color = grey, .width = 4, .label = "one x² sample used N times: V"});
+    a.finish(mc::Corner::bottom_left);
+
+    mc::Plot b(canvas, frame(1), n_axis, {0.0, 3.0, "N × variance / V₁"},
+               "(b) N × variance / V₁, bars ±2 s.e.");
+    b.hline(1.0, {.color = mc::palette::black, .width = 1.5});
+    std::vector<double> grid(sample_counts.begin(), sample_counts.end()), pairs_theory;
+    for (const double n : grid) pairs_theory.push_back(n * theory[3](n) / v);
+    b.line(grid, pairs_theory, {.color = grey, .width = 1.5, .dashed = true});
+    curve_points(b, x2, true, v, {.color = blue, .width = 4, .label = "x²"});
+    curve_points(b, pixel, true, v1, {.color = red, .width = 4, .label = "penumbra pixel"});
+    curve_points(b, pairs, true, v, {.color = grey, .width = 4, .label = "x², each sample used twice"});
+    b.finish(mc::Corner::bottom_right);
+
+    // (c) The whole view at 16 eye rays per pixel, the region of (d) boxed; (d)
+    // the region at 1, 4, 16 and 64, cut from renders of the region alone.
+    const mc::PixelRect region{pixel_x - 40, pixel_y - 30, pixel_x + 40, pixel_y + 30};
+    mc::Pcg32 rng_render = run.rng(5);
+    mc::RenderSettings s;
+    s.width = image_width, s.height = image_height, s.shadow_rays = 1;
+    s.seed = next_seed(rng_render);
+    s.shadow_seed = next_seed(rng_render);
+    s.exposure = mc::shadow_scene_exposure(scene), s.threads = run.threads();
+    const int x0 = 10 + 2 * 495 + (490 - image_width) / 2, y0 = 88;
+    canvas.text(x0 + image_width / 2.0, 74, "(c) the view at 16 eye rays per pixel", 19, mc::palette::black,
+                mc::Align::center);
+    canvas.text(x0, y0 + image_height + 28, "box: the region of (d); circle: the pixel", 15);
+    canvas.text(x0, y0 + image_height + 50, "of (a) and (b), V₁ = " + std::to_string(v1).substr(0, 7), 15);
+    canvas.text(750, 490,
+                "(d) the region at N eye rays per pixel, one shadow ray each: 4× the rays, half the noise",
+                19, mc::palette::black, mc::Align::center);
+    const char* labels[] = {"N = 1", "N = 4: noise / 2", "N = 16: noise / 4", "N = 64: noise / 8"};
+    for (int i = 0; i < 4; ++i) {
+        s.eye_rays = 1 << (2 * i);
+        s.region = i == 2 ? std::nullopt : std::optional(region);
+        const mc::Image image = mc::render(scene, camera, s).image;
+        if (i == 2) {
+            canvas.blit(image, x0, y0);
+            canvas.stroke_box(
+                {x0 + region.x0 - 1.0, y0 + region.y0 - 1.0, x0 + region.x1 + 1.0, y0 + region.y1 + 1.0},
+                mc::palette::orange, 2.0);
+            canvas.circle(x0 + pixel_x + 0.5, y0 + pixel_y + 0.5, 4.0, mc::palette::orange, 1.5);
+        }
+        // The region, 4 times enlarged: the whole image blitted behind a clip box.
+        const int scale = 4, cx = 45 + i * (80 * scale + 40), cy = 505;
+        canvas.set_clip({cx + 0.0, cy + 0.0, cx + 80.0 * scale, cy + 60.0 * scale});
+        canvas.blit(image, cx - scale * region.x0, cy - scale * region.y0, scale);
+        canvas.set_clip({0, 0, 1500, 800});
+        canvas.circle(cx + scale * 40.5, cy + scale * 30.5, 9.0, mc::palette::orange, 2.0);
+        canvas.text(cx + 40.0 * scale, cy + 60 * scale + 26, labels[i], 17, mc::palette::black,
+                    mc::Align::center);
+    }
+    run.save_png(canvas.image(), "ch08_variance.png");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return mc::run_chapter(argc, argv, {"ch08", "Variance", draw}); }
