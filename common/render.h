@@ -2,6 +2,7 @@
 // A small renderer for the shadow scene: each pixel is the mean of its eye
 // rays, jittered within it, and each eye ray that meets the floor or the
 // blocker estimates the irradiance there with its own shadow rays.
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -89,6 +90,39 @@ inline Pixel render_pixel(const Scene& scene, const Camera& camera, const Render
     return pixel;
 }
 // ANCHOR_END: render-pixel
+
+// ANCHOR: exact-pixel
+// What the renders estimate, exactly: the irradiance where an eye ray meets
+// the floor (Lambert's formula over the visible part of the light) or the
+// blocker's top (all of the light: nothing is above it), and 0 anywhere else.
+inline double exact_irradiance(const Scene& scene, const Hit& hit) {
+    if (hit.surface == Surface::floor) return shadowed_irradiance(scene, hit.point);
+    if (hit.surface == Surface::blocker && hit.normal.z > 0.0)
+        return polygon_irradiance(light_vertices(scene), hit.point, hit.normal, scene.radiance);
+    return 0.0;
+}
+
+// The mean and variance of the exact irradiance over a pixel's footprint, by
+// the midpoint rule on n x n points: the pixel's expected value, and the
+// variance V_b of one jittered eye ray's exact value. (x0, y0) is the
+// footprint's top-left corner in pixels: (px, py) for pixel (px, py).
+struct Footprint {
+    double mean = 0.0, variance = 0.0;
+};
+inline Footprint exact_pixel(const Scene& scene, const Camera& camera, int width, int height, double x0,
+                             double y0, int n) {
+    double sum = 0.0, sum2 = 0.0;
+    for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+            const double u = (x0 + (i + 0.5) / n) / width, v = (y0 + (j + 0.5) / n) / height;
+            const double e = exact_irradiance(scene, first_hit(scene, camera.ray(u, v)));
+            sum += e;
+            sum2 += e * e;
+        }
+    const double mean = sum / (n * n);
+    return {mean, std::max(0.0, sum2 / (n * n) - mean * mean)};
+}
+// ANCHOR_END: exact-pixel
 
 struct Rendering {
     Image image;                     // shade()'s colours, linear RGB

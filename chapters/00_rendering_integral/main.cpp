@@ -176,18 +176,15 @@ glm::dvec2 project(const mc::Camera& camera, const dvec3& p, int width, int heig
 
 const mc::Camera camera = mc::shadow_scene_camera();
 
-// The floor's irradiance, exactly, from Lambert's formula over the visible
-// part of the light; the blocker's top sees all of the light.
+// The scene with the exact irradiance at every point the camera sees, which
+// the renders of chapter 7 on estimate.
 mc::Image render_scene(int width, int height) {
     const double exposure = mc::shadow_scene_exposure(scene);
     mc::Image image(width, height);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const mc::Hit hit = mc::first_hit(scene, camera.ray((x + 0.5) / width, (y + 0.5) / height));
-            double e = 0.0;
-            if (hit.surface == mc::Surface::floor) e = mc::shadowed_irradiance(scene, hit.point);
-            if (hit.surface == mc::Surface::blocker && hit.normal.z > 0) e = lambert(hit.point);
-            image.at(x, y) = mc::shade(hit.surface, e, exposure);
+            image.at(x, y) = mc::shade(hit.surface, mc::exact_irradiance(scene, hit), exposure);
         }
     return image;
 }

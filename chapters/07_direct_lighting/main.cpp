@@ -55,37 +55,11 @@ mc::RenderSettings chapter_settings(int shadow_rays, std::uint64_t seed, std::ui
 }
 // ANCHOR_END: chapter-settings
 
-// ANCHOR: exact-pixel
-// What an eye ray through (u, v) of the film sees, exactly: the irradiance
-// where it meets the floor (Lambert's formula over the visible part of the
-// light) or the blocker's top (all of the light), and 0 anywhere else.
-double exact_irradiance_seen(double u, double v) {
-    const mc::Hit hit = mc::first_hit(scene, camera.ray(u, v));
-    if (hit.surface == mc::Surface::floor) return mc::shadowed_irradiance(scene, hit.point);
-    if (hit.surface == mc::Surface::blocker && hit.normal.z > 0.0)
-        return mc::polygon_irradiance(mc::light_vertices(scene), hit.point, hit.normal, scene.radiance);
-    return 0.0;
+// The exact value of a pixel of the chapter's renders, and its V_b
+// (common/render.h); (x0, y0) is the footprint's corner in pixels.
+mc::Footprint exact_pixel(double x0, double y0, int n) {
+    return mc::exact_pixel(scene, camera, width, height, x0, y0, n);
 }
-
-// Its mean and variance over the footprint of pixel (px, py), by the midpoint
-// rule on n x n points: the pixel's expected value, and the variance V_b of
-// one eye ray's exact value. `shift` moves the footprint, for a control.
-struct Footprint {
-    double mean = 0.0, variance = 0.0;
-};
-Footprint exact_pixel(int px, int py, int n, double shift = 0.0) {
-    double sum = 0.0, sum2 = 0.0;
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            const double e =
-                exact_irradiance_seen((px + shift + (i + 0.5) / n) / width, (py + (j + 0.5) / n) / height);
-            sum += e;
-            sum2 += e * e;
-        }
-    const double mean = sum / (n * n);
-    return {mean, std::max(0.0, sum2 / (n * n) - mean * mean)};
-}
-// ANCHOR_END: exact-pixel
 
 // ANCHOR: mistakes
 // Two ways to get one sample wrong, for the negative controls: forget the
@@ -219,7 +193,7 @@ TEST_CASE("the renderer is unbiased: each pixel's mean over seeds is its exact v
         worst_grid_change =
             std::max(worst_grid_change, std::abs(exact_pixel(x, profile_row, 16).mean - exact) / se);
         chi2 += std::pow((p.mean - exact) / se, 2);
-        chi2_shifted += std::pow((p.mean - exact_pixel(x, profile_row, 32, -0.5).mean) / se, 2);
+        chi2_shifted += std::pow((p.mean - exact_pixel(x - 0.5, profile_row, 32).mean) / se, 2);
         ++terms;
     }
     CHECK(umbra >= 20);

@@ -265,7 +265,7 @@ TEST_CASE("the variance of the penumbra pixel falls as V1 over N") {
     MESSAGE("V1 = ", v1.variance, " +- ", v1.variance_standard_error(), ", mean ", v1.mean, " +- ", mean_se);
     // The pixel's exact value: the irradiance averaged over its area (midpoint
     // rule, 64 x 64), at points that all lie in the penumbra.
-    double exact = 0.0;
+    const double exact = mc::exact_pixel(scene, camera, image_width, image_height, pixel_x, pixel_y, 64).mean;
     int in_penumbra = 0;
     for (int i = 0; i < 64 * 64; ++i) {
         const double u = (pixel_x + (i % 64 + 0.5) / 64) / image_width,
@@ -273,7 +273,6 @@ TEST_CASE("the variance of the penumbra pixel falls as V1 over N") {
         const dvec3 x = mc::first_hit(scene, camera.ray(u, v)).point;
         const double e = mc::shadowed_irradiance(scene, x);
         in_penumbra += e > 0.0 && e < mc::polygon_irradiance(mc::light_vertices(scene), x, {0, 0, 1}, 1.0);
-        exact += e / (64 * 64);
     }
     CHECK(in_penumbra == 64 * 64);
     const mc::TestReport unbiased = mc::z_test("mean", v1.mean, exact, mean_se, family_level());
