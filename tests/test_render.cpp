@@ -238,3 +238,32 @@ TEST_CASE("render rejects impossible settings") {
     s.region = mc::PixelRect{5, 5, 5, 10};
     CHECK_THROWS_AS(mc::render(scene, camera, s), std::invalid_argument);
 }
+
+TEST_CASE("the exact pixel values are the exact irradiance averaged over the footprint") {
+    const mc::Scene scene = mc::shadow_scene();
+    const mc::Camera camera = mc::shadow_scene_camera();
+    // On one point a footprint is its centre, and the floor's value there is Lambert's over the visible
+    // light.
+    const mc::Hit centre = mc::first_hit(scene, camera.ray((100 + 0.5) / 360, (200 + 0.5) / 270));
+    REQUIRE(centre.surface == mc::Surface::floor);
+    const mc::Footprint one = mc::exact_pixel(scene, camera, 360, 270, 100, 200, 1);
+    CHECK(one.mean == mc::shadowed_irradiance(scene, centre.point));
+    CHECK(one.variance == 0.0);
+    // The blocker's top sees the whole light; its underside and the background see nothing.
+    mc::Hit top{mc::Surface::blocker, dvec3(0.3, 0.0, 1.0), dvec3(0, 0, 1)};
+    CHECK(mc::exact_irradiance(scene, top) ==
+          mc::polygon_irradiance(mc::light_vertices(scene), top.point, top.normal, 1.0));
+    top.normal = dvec3(0, 0, -1);
+    CHECK(mc::exact_irradiance(scene, top) == 0.0);
+    CHECK(mc::exact_irradiance(scene, mc::Hit{}) == 0.0);
+    // A pixel wholly in the umbra is 0 at every point of its footprint.
+    const dvec3 umbra(0.6, 0.0, 0.0);
+    const dvec3 d = umbra - camera.eye;
+    const double depth = glm::dot(d, camera.forward);
+    const double u = 0.5 * (glm::dot(d, camera.right) / glm::dot(camera.right, camera.right) / depth + 1.0);
+    const double v = 0.5 * (1.0 - glm::dot(d, camera.up) / glm::dot(camera.up, camera.up) / depth);
+    const mc::Footprint dark =
+        mc::exact_pixel(scene, camera, 360, 270, std::floor(u * 360), std::floor(v * 270), 16);
+    CHECK(dark.mean == 0.0);
+    CHECK(dark.variance == 0.0);
+}
