@@ -369,6 +369,7 @@ void draw(mc::ChapterRun& run) {
     const mc::Color colors[] = {mc::palette::blue,       mc::palette::orange, mc::palette::green,
                                 mc::palette::vermillion, mc::palette::sky,    mc::palette::purple};
     const char* variances[] = {"σ² = π²/2 − 4 = ", "σ² = (π²/4) Cin(π) − 4 = ", "σ² = π(4 − π) = "};
+    const char* ids[] = {"a_uniform", "b_tent", "c_disk"};  // for the CSV
     mc::Canvas canvas(1500, 460);
     canvas.text(20, 34,
                 "The Monte Carlo estimator: running estimates Fₙ of six streams each, and exact ± 2σ/√n", 22);
@@ -402,7 +403,7 @@ void draw(mc::ChapterRun& run) {
                 xs[n - 1] = n;
                 running[n - 1] = sum / n;
             }
-            for (const int n : kept) csv.row(e.name, s, n, running[n - 1], e.exact, sigma);
+            for (const int n : kept) csv.row(ids[k], s, n, running[n - 1], e.exact, sigma);
             plot.line(xs, running,
                       {.color = colors[s], .width = 1.3, .label = s == 0 ? "Fₙ, six streams" : ""});
         }
