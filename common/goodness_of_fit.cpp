@@ -283,7 +283,7 @@ TestReport z_test(std::string_view what, double measured, double expected, doubl
         return invalid(name, alpha, "needs a finite measurement and expectation and a standard error > 0");
     std::ostringstream note;
     note.precision(6);
-    note << what << " " << measured << ", expected " << expected << ", se " << se;
+    note << "measured " << measured << ", expected " << expected << ", se " << se;
     const double z = (measured - expected) / se;
     return {name, z, 0.0, std::erfc(std::abs(z) / std::sqrt(2.0)), alpha, note.str()};
 }
