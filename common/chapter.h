@@ -1,6 +1,6 @@
 #pragma once
 // What every chapter program shares: doctest for its assertions, and a main
-// that runs them, then draws the chapter's figures (GUIDE section 2).
+// that runs them, then draws the chapter's figures (the preface of book.md).
 #include <cstdint>
 #include <filesystem>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// The command line every chapter program shares (GUIDE section 2).
+// The command line every chapter program shares (README.md, and the preface of book.md).
 #include <cstdint>
 #include <filesystem>
 #include <optional>

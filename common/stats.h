@@ -33,7 +33,7 @@ struct RunningStats {
 // The moments of a set of independent values that tests of a measured mean or
 // variance need: the standard error of the mean, sqrt(s^2 / n), and of the
 // variance, sqrt((mu4 - s^4) / n), with mu4 the fourth central moment
-// (GUIDE section 5; it must be finite).
+// (chapter 1 of the book; it must be finite).
 struct SampleMoments {
     double count = 0.0;
     double mean = 0.0;
