@@ -36,7 +36,7 @@ inline Color shade(Surface surface, double irradiance, double exposure) {
 // irradiance of the floor straight below the light's centre.
 inline double shadow_scene_exposure(const Scene& scene) {
     const dvec3 below = scene.light.point(0.5, 0.5) * dvec3(1.0, 1.0, 0.0);
-    return 1.0 / (1.15 * polygon_irradiance(light_vertices(scene), below, dvec3(0, 0, 1), scene.radiance));
+    return 1.0 / (1.15 * unoccluded_irradiance(scene, below, dvec3(0, 0, 1)));
 }
 // ANCHOR_END: shade
 
@@ -98,7 +98,7 @@ inline Pixel render_pixel(const Scene& scene, const Camera& camera, const Render
 inline double exact_irradiance(const Scene& scene, const Hit& hit) {
     if (hit.surface == Surface::floor) return shadowed_irradiance(scene, hit.point);
     if (hit.surface == Surface::blocker && hit.normal.z > 0.0)
-        return polygon_irradiance(light_vertices(scene), hit.point, hit.normal, scene.radiance);
+        return unoccluded_irradiance(scene, hit.point, hit.normal);
     return 0.0;
 }
 

@@ -11,6 +11,7 @@
 #include <utility>
 
 #include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
 namespace mc {
@@ -106,6 +107,14 @@ struct Camera {
     Ray ray(double u, double v) const {
         return {eye, glm::normalize(forward + (2.0 * u - 1.0) * right + (1.0 - 2.0 * v) * up)};
     }
+    // The inverse: the film point (u, v) whose eye ray passes through p.
+    glm::dvec2 film_point(const dvec3& p) const {
+        const dvec3 d = p - eye;
+        const double depth = glm::dot(d, forward);
+        const double a = glm::dot(d, right) / glm::dot(right, right) / depth;
+        const double b = glm::dot(d, up) / glm::dot(up, up) / depth;
+        return {0.5 * (a + 1.0), 0.5 * (1.0 - b)};
+    }
 };
 
 inline Camera look_at(const dvec3& eye, const dvec3& target, double vertical_fov_degrees, double aspect) {
@@ -172,6 +181,11 @@ inline double polygon_irradiance(std::span<const dvec3> vertices, const dvec3& x
     return 0.5 * L * sum;
 }
 // ANCHOR_END: lambert
+
+// The irradiance at x (normal n) from the whole light, as if nothing were in the way.
+inline double unoccluded_irradiance(const Scene& scene, const dvec3& x, const dvec3& n) {
+    return polygon_irradiance(light_vertices(scene), x, n, scene.radiance);
+}
 
 // ANCHOR: shadowed-irradiance
 // The exact irradiance at a floor point x of the shadow scene, with the

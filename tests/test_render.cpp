@@ -164,6 +164,17 @@ bool same_pixels(const mc::Rendering& a, const mc::Rendering& b) {
 
 }  // namespace
 
+TEST_CASE("a film point's eye ray passes through the point it came from") {
+    const mc::Camera camera = mc::shadow_scene_camera();
+    for (const dvec3 p : {dvec3(0.6, 0.0, 0.0), dvec3(-2.0, 0.3, 0.0), dvec3(0.3, 0.2, 1.0)}) {
+        const glm::dvec2 f = camera.film_point(p);
+        const mc::Ray ray = camera.ray(f.x, f.y);
+        const dvec3 to_p = glm::normalize(p - ray.origin);
+        CHECK(glm::length(glm::cross(ray.direction, to_p)) <= 1e-12);
+        CHECK(glm::dot(ray.direction, to_p) > 0.0);
+    }
+}
+
 TEST_CASE("a render is the same on 1 2 and 3 threads") {
     const mc::Scene scene = mc::shadow_scene();
     const mc::Camera camera = mc::shadow_scene_camera();
@@ -258,12 +269,9 @@ TEST_CASE("the exact pixel values are the exact irradiance averaged over the foo
     CHECK(mc::exact_irradiance(scene, mc::Hit{}) == 0.0);
     // A pixel wholly in the umbra is 0 at every point of its footprint.
     const dvec3 umbra(0.6, 0.0, 0.0);
-    const dvec3 d = umbra - camera.eye;
-    const double depth = glm::dot(d, camera.forward);
-    const double u = 0.5 * (glm::dot(d, camera.right) / glm::dot(camera.right, camera.right) / depth + 1.0);
-    const double v = 0.5 * (1.0 - glm::dot(d, camera.up) / glm::dot(camera.up, camera.up) / depth);
+    const glm::dvec2 film = camera.film_point(umbra);
     const mc::Footprint dark =
-        mc::exact_pixel(scene, camera, 360, 270, std::floor(u * 360), std::floor(v * 270), 16);
+        mc::exact_pixel(scene, camera, 360, 270, std::floor(film.x * 360), std::floor(film.y * 270), 16);
     CHECK(dark.mean == 0.0);
     CHECK(dark.variance == 0.0);
 }

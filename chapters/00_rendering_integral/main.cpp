@@ -79,10 +79,7 @@ const dvec3 lit_point(-2.0, 0.3, 0.0);         // sees the whole light
 const dvec3 penumbra_point(-0.25, 0.55, 0.0);  // the blocker hides a corner of the light
 const dvec3 umbra_point(0.6, 0.0, 0.0);        // the blocker hides all of it
 
-double lambert(const dvec3& x) {
-    const auto light = mc::light_vertices(scene);
-    return mc::polygon_irradiance(light, x, up, scene.radiance);
-}
+double lambert(const dvec3& x) { return mc::unoccluded_irradiance(scene, x, up); }
 
 // ANCHOR: tests
 TEST_CASE("unoccluded the quadrature agrees with lambert's formula") {
@@ -165,15 +162,6 @@ TEST_SUITE("exercise") {
 // The figure: the scene, and the integrand over the hemisphere at the
 // penumbra point.
 
-// Where a point of the scene lands on the camera's film, in pixels.
-glm::dvec2 project(const mc::Camera& camera, const dvec3& p, int width, int height) {
-    const dvec3 d = p - camera.eye;
-    const double depth = glm::dot(d, camera.forward);
-    const double u = glm::dot(d, camera.right) / glm::dot(camera.right, camera.right) / depth;
-    const double v = glm::dot(d, camera.up) / glm::dot(camera.up, camera.up) / depth;
-    return {0.5 * (u + 1.0) * width, 0.5 * (1.0 - v) * height};
-}
-
 const mc::Camera camera = mc::shadow_scene_camera();
 
 // The scene with the exact irradiance at every point the camera sees, which
@@ -213,7 +201,7 @@ void draw(mc::ChapterRun& run) {
     const std::pair<dvec3, const char*> marks[] = {
         {penumbra_point, "x"}, {lit_point, "lit"}, {umbra_point, "umbra"}};
     for (const auto& [point, name] : marks) {
-        const glm::dvec2 p = project(camera, point, 520, 390) + glm::dvec2(20, 70);
+        const glm::dvec2 p = camera.film_point(point) * glm::dvec2(520, 390) + glm::dvec2(20, 70);
         canvas.disk(p.x, p.y, 5.0, mc::palette::vermillion);
         canvas.text(p.x + 9, p.y - 6, name, 18, mc::palette::vermillion);
     }

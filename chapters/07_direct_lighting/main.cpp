@@ -95,10 +95,6 @@ mc::TestReport chi_square_report(double chi2, int dof, double alpha) {
     return {"chi-square", chi2, double(dof), mc::chi_square_upper_tail(chi2, dof), alpha, "sum of z^2"};
 }
 
-double lambert(const mc::Scene& s, const dvec3& x) {
-    return mc::polygon_irradiance(mc::light_vertices(s), x, up, s.radiance);
-}
-
 // Eight z tests of single points, one chi-square test over a row of pixels,
 // four variance ratios and two fits of V_b.
 constexpr int family_size = 15;
@@ -113,15 +109,17 @@ TEST_CASE("area sampling matches the exact irradiance where the light is seen wh
     mc::Pcg32 rng(2024, 1);
     mc::RayCount rays;
     for (const dvec3& x : lit_points) {
-        CHECK(mc::shadowed_irradiance(scene, x) == lambert(scene, x));  // nothing hidden
+        const double lambert = mc::unoccluded_irradiance(scene, x, up);
+        CHECK(mc::shadowed_irradiance(scene, x) == lambert);  // nothing hidden
         const mc::TestReport r = mean_test([&] { return mc::irradiance_sample(scene, x, up, rng, rays); },
-                                           lambert(scene, x), family_level());
+                                           lambert, family_level());
         MESSAGE("lit x = (", x.x, ", ", x.y, "): ", r);
         CHECK_MESSAGE(r.passed(), r);
     }
     for (const dvec3& x : penumbra_points) {
         const double exact = mc::shadowed_irradiance(scene, x);
-        CHECK((exact > 0.0 && exact < lambert(scene, x)));  // part of the light is hidden
+        const double lambert = mc::unoccluded_irradiance(scene, x, up);
+        CHECK((exact > 0.0 && exact < lambert));  // part of the light is hidden
         const mc::TestReport r =
             mean_test([&] { return mc::irradiance_sample(scene, x, up, rng, rays); }, exact, family_level());
         MESSAGE("penumbra x = (", x.x, ", ", x.y, "): ", r);
@@ -139,8 +137,9 @@ TEST_CASE("in the umbra every sample is 0 though every shadow ray is traced") {
 TEST_CASE("an estimator without the light's cosine or without 1/p_A is caught") {
     const dvec3 x = lit_points[0];
     mc::Pcg32 rng(2024, 4);
-    const mc::TestReport r = mean_test(
-        [&] { return mistaken_sample(scene, x, rng, Mistake::no_light_cosine); }, lambert(scene, x), 1e-12);
+    const mc::TestReport r =
+        mean_test([&] { return mistaken_sample(scene, x, rng, Mistake::no_light_cosine); },
+                  mc::unoccluded_irradiance(scene, x, up), 1e-12);
     MESSAGE("without cos theta': ", r);
     CHECK_MESSAGE(r.rejected(), r);
     // For the book's light, of area 1, the slide's sum is the right one: p_A = 1.
@@ -153,9 +152,9 @@ TEST_CASE("an estimator without the light's cosine or without 1/p_A is caught") 
     mc::Scene wide = scene;
     wide.light = {{-1.0, -0.5, 2.0}, {0.0, 1.0, 0.0}, {2.0, 0.0, 0.0}};
     const mc::TestReport good = mean_test([&] { return mc::irradiance_sample(wide, x, up, rng, rays); },
-                                          lambert(wide, x), family_level());
+                                          mc::unoccluded_irradiance(wide, x, up), family_level());
     const mc::TestReport bad = mean_test([&] { return mistaken_sample(wide, x, rng, Mistake::no_area_pdf); },
-                                         lambert(wide, x), 1e-12);
+                                         mc::unoccluded_irradiance(wide, x, up), 1e-12);
     MESSAGE("A = 2: ", good, "\nA = 2 without 1/p_A: ", bad);
     CHECK_MESSAGE(good.passed(), good);
     CHECK_MESSAGE(bad.rejected(), bad);
@@ -472,7 +471,7 @@ void draw(mc::ChapterRun& run) {
         for (const dvec3& x : lit_points) {
             mc::RunningStats s;
             for (int i = 0; i < point_samples; ++i) s.add(mc::irradiance_sample(scene, x, up, rng, rays));
-            points.row(x.x, x.y, x.z, s.mean, s.standard_error(), lambert(scene, x));
+            points.row(x.x, x.y, x.z, s.mean, s.standard_error(), mc::unoccluded_irradiance(scene, x, up));
         }
         run.save_csv(points, "ch07_lambert_points.csv");
     }

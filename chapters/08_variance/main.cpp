@@ -272,7 +272,7 @@ TEST_CASE("the variance of the penumbra pixel falls as V1 over N") {
                      v = (pixel_y + (i / 64 + 0.5) / 64) / image_height;
         const dvec3 x = mc::first_hit(scene, camera.ray(u, v)).point;
         const double e = mc::shadowed_irradiance(scene, x);
-        in_penumbra += e > 0.0 && e < mc::polygon_irradiance(mc::light_vertices(scene), x, {0, 0, 1}, 1.0);
+        in_penumbra += e > 0.0 && e < mc::unoccluded_irradiance(scene, x, {0, 0, 1});
     }
     CHECK(in_penumbra == 64 * 64);
     const mc::TestReport unbiased = mc::z_test("mean", v1.mean, exact, mean_se, family_level());
