@@ -4,6 +4,7 @@
 //   E(x) = integral over the light of L V(x,y) cos(theta) cos(theta') / |x-y|^2 dA(y).
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <span>
 
 #include <glm/geometric.hpp>
@@ -99,5 +100,13 @@ inline double estimate_irradiance(const Scene& scene, const dvec3& x, const dvec
     return sum / shadow_rays;
 }
 // ANCHOR_END: irradiance-sample
+
+// ANCHOR: irradiance-estimator
+// Any estimator of E(x) from a number of samples, as the renderer calls it:
+// estimate_irradiance above, or one of the later chapters' alternatives
+// (directions instead of points on the light, roulette, ...).
+using IrradianceEstimator =
+    std::function<double(const Scene&, const dvec3& x, const dvec3& n, int samples, Pcg32&, RayCount&)>;
+// ANCHOR_END: irradiance-estimator
 
 }  // namespace mc

@@ -99,6 +99,12 @@ TestReport binomial_test(std::int64_t successes, std::int64_t trials, double p, 
 // mean or variance of many independent values follows closely. `what` names
 // the quantity in the report ("mean", "variance", "slope").
 TestReport z_test(std::string_view what, double measured, double expected, double se, double alpha);
+// Many such z's at once: if each is standard normal and they are
+// independent, the sum of their squares is chi-square with `terms` degrees of
+// freedom, and too large a sum rejects them together.
+inline TestReport z_squared_sum_test(double sum_z2, int terms, double alpha) {
+    return {"chi-square", sum_z2, double(terms), chi_square_upper_tail(sum_z2, terms), alpha, "sum of z^2"};
+}
 // ANCHOR_END: z-test
 
 }  // namespace mc

@@ -3,12 +3,15 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <mutex>
 #include <stdexcept>
 #include <thread>
 
 #include <unistd.h>
+
+#include "stats.h"
 
 namespace mc {
 
@@ -84,6 +87,31 @@ Rendering render(const Scene& scene, const Camera& camera, const RenderSettings&
     work(true);
     threads.clear();  // joins
     return result;
+}
+
+RegionVariance region_variance(const Scene& scene, const Camera& camera, RenderSettings settings, int renders,
+                               std::uint64_t first_seed, bool vary_eye_rays) {
+    if (!settings.region || renders < 2)
+        throw std::invalid_argument("region_variance: needs a region and 2 renders");
+    const PixelRect rect = *settings.region;
+    std::vector<std::vector<double>> values(static_cast<std::size_t>(rect.x1 - rect.x0) *
+                                            (rect.y1 - rect.y0));
+    for (int k = 0; k < renders; ++k) {
+        settings.shadow_seed = first_seed + k;
+        if (vary_eye_rays) settings.seed = first_seed + k;
+        const Rendering r = render(scene, camera, settings);
+        std::size_t i = 0;
+        for (int y = rect.y0; y < rect.y1; ++y)
+            for (int x = rect.x0; x < rect.x1; ++x) values[i++].push_back(r.irradiance_at(x, y));
+    }
+    double sum = 0.0, error2 = 0.0;
+    for (const std::vector<double>& v : values) {
+        const SampleMoments m = sample_moments(v);
+        sum += m.variance;
+        error2 += m.variance_standard_error() * m.variance_standard_error();
+    }
+    const double n = static_cast<double>(values.size());
+    return {sum / n, std::sqrt(error2) / n};
 }
 
 }  // namespace mc

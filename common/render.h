@@ -48,13 +48,14 @@ struct PixelRect {  // pixels [x0, x1) x [y0, y1)
 struct RenderSettings {
     int width = 360;
     int height = 270;
-    int eye_rays = 4;                 // per pixel, jittered within it
-    int shadow_rays = 1;              // per eye ray
-    std::uint64_t seed = 1;           // seeds the eye rays' jitter
-    std::uint64_t shadow_seed = 1;    // seeds the points chosen on the light
-    double exposure = 1.0;            // for shade()
-    int threads = 1;                  // rows are shared out among this many
-    std::optional<PixelRect> region;  // render only these pixels; the rest stay 0
+    int eye_rays = 4;                                     // per pixel, jittered within it
+    int shadow_rays = 1;                                  // per eye ray
+    std::uint64_t seed = 1;                               // seeds the eye rays' jitter
+    std::uint64_t shadow_seed = 1;                        // seeds the points chosen on the light
+    double exposure = 1.0;                                // for shade()
+    int threads = 1;                                      // rows are shared out among this many
+    std::optional<PixelRect> region;                      // render only these pixels; the rest stay 0
+    IrradianceEstimator estimator = estimate_irradiance;  // called with shadow_rays samples
 };
 // ANCHOR_END: render-settings
 
@@ -81,7 +82,7 @@ inline Pixel render_pixel(const Scene& scene, const Camera& camera, const Render
         const Hit hit = first_hit(scene, camera.ray(u, v));
         double e = 0.0;
         if (hit.surface == Surface::floor || hit.surface == Surface::blocker)
-            e = estimate_irradiance(scene, hit.point, hit.normal, settings.shadow_rays, shadow_rng, rays);
+            e = settings.estimator(scene, hit.point, hit.normal, settings.shadow_rays, shadow_rng, rays);
         pixel.color += shade(hit.surface, e, settings.exposure);
         pixel.irradiance += e;
     }
@@ -139,5 +140,19 @@ struct Rendering {
 // threads. A render that runs longer than a second shows its progress on
 // stderr, when stderr is a terminal.
 Rendering render(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+
+// ANCHOR: region-variance
+// The variance of a region's pixels across `renders` renders, averaged over
+// the region, with its standard error. Render k has shadow_seed first_seed + k,
+// and seed first_seed + k too when vary_eye_rays is set (else the eye rays
+// stay fixed by settings.seed). Each pixel has its own streams, so the pixels
+// are independent, and a pixel's sample variance s^2 over K renders has the
+// standard error sqrt((mu4 - s^4) / K).
+struct RegionVariance {
+    double mean = 0.0, standard_error = 0.0;
+};
+RegionVariance region_variance(const Scene& scene, const Camera& camera, RenderSettings settings, int renders,
+                               std::uint64_t first_seed, bool vary_eye_rays);
+// ANCHOR_END: region-variance
 
 }  // namespace mc

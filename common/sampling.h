@@ -158,4 +158,49 @@ inline Accepted<glm::dvec3> sample_sphere_rejection(Pcg32& rng) {
 inline double uniform_sphere_pdf() { return 0.25 * std::numbers::inv_pi; }
 // ANCHOR_END: rejection
 
+// ANCHOR: hemisphere
+// Directions on the hemisphere about +z (a local frame: z is the surface
+// normal). Densities are per unit solid angle, and 0 below the surface.
+//
+// Uniform: z = cos(theta) is uniform on [0, 1), the same Archimedes argument
+// as for the sphere, so p(w) = 1 / (2 pi).
+inline glm::dvec3 sample_hemisphere_uniform(double u1, double u2) {
+    const double z = u1, r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const double phi = 2.0 * std::numbers::pi * u2;
+    return {r * std::cos(phi), r * std::sin(phi), z};
+}
+inline double uniform_hemisphere_pdf(const glm::dvec3& w) {
+    return w.z > 0.0 ? 0.5 * std::numbers::inv_pi : 0.0;
+}
+
+// Cosine-weighted: a uniform point on the unit disk lifted straight up to the
+// hemisphere (Malley's method). The disk's density 1/pi per unit area becomes
+// cos(theta)/pi per unit solid angle, since dA = cos(theta) dw.
+inline glm::dvec3 sample_hemisphere_cosine(double u1, double u2) {
+    const glm::dvec2 p = sample_disk_concentric(u1, u2);
+    return {p.x, p.y, std::sqrt(std::max(0.0, 1.0 - glm::dot(p, p)))};
+}
+inline double cosine_hemisphere_pdf(const glm::dvec3& w) {
+    return w.z > 0.0 ? w.z * std::numbers::inv_pi : 0.0;
+}
+
+// A right-handed orthonormal frame (t, b, n) about a unit normal n, without
+// branches on its direction (Duff et al. 2017), to carry local directions
+// to the world: to_world(frame, {0, 0, 1}) is n.
+struct Frame {
+    glm::dvec3 t, b, n;
+};
+inline Frame frame_about(const glm::dvec3& n) {
+    const double sign = std::copysign(1.0, n.z);
+    const double a = -1.0 / (sign + n.z), c = n.x * n.y * a;
+    return {{1.0 + sign * n.x * n.x * a, sign * c, -sign * n.x}, {c, sign + n.y * n.y * a, -n.y}, n};
+}
+inline glm::dvec3 to_world(const Frame& f, const glm::dvec3& local) {
+    return local.x * f.t + local.y * f.b + local.z * f.n;
+}
+inline glm::dvec3 to_local(const Frame& f, const glm::dvec3& w) {
+    return {glm::dot(w, f.t), glm::dot(w, f.b), glm::dot(w, f.n)};
+}
+// ANCHOR_END: hemisphere
+
 }  // namespace mc

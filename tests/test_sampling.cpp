@@ -1,10 +1,14 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <vector>
 
+#include "goodness_of_fit.h"
 #include "sampling.h"
+#include "stats.h"
 
 TEST_CASE("uniform interval family round trips and has its pdf") {
     for (double u = 0.0; u < 1.0; u += 0.0625) {
@@ -132,4 +136,95 @@ TEST_CASE("the rejection samplers return points of their domain") {
     CHECK(candidates >= 1000);
     // The sphere's pdf is per unit solid angle: 4 pi of it integrates to 1.
     CHECK(mc::uniform_sphere_pdf() * 4 * std::numbers::pi == doctest::Approx(1.0).epsilon(1e-15));
+}
+
+namespace {
+// N hemisphere directions counted on a 16 x 10 grid of (phi, z = cos theta),
+// where equal cells are equal solid angles; and each cell's probability if
+// z has the CDF `z_cdf` and phi is uniform.
+struct HemisphereCounts {
+    std::vector<double> observed, expected;
+};
+template <class Sampler, class ZCdf>
+HemisphereCounts hemisphere_counts(Sampler sample, ZCdf z_cdf, int n, std::uint64_t stream) {
+    constexpr int nphi = 16, nz = 10;
+    HemisphereCounts c{std::vector<double>(nphi * nz, 0.0), std::vector<double>(nphi * nz, 0.0)};
+    mc::Pcg32 rng(2024, stream);
+    for (int k = 0; k < n; ++k) {
+        const glm::dvec3 w = sample(mc::uniform_double(rng), mc::uniform_double(rng));
+        const double phi = std::atan2(w.y, w.x) + std::numbers::pi;
+        const int i = std::min(nphi - 1, static_cast<int>(phi / (2 * std::numbers::pi) * nphi));
+        const int j = std::min(nz - 1, static_cast<int>(w.z * nz));
+        c.observed[i * nz + j] += 1.0;
+    }
+    for (int i = 0; i < nphi; ++i)
+        for (int j = 0; j < nz; ++j)
+            c.expected[i * nz + j] = n * (z_cdf((j + 1.0) / nz) - z_cdf(double(j) / nz)) / nphi;
+    return c;
+}
+}  // namespace
+
+TEST_CASE("the hemisphere samplers have their densities") {
+    const int n = 100000;
+    auto uniform_cdf = [](double z) { return z; };     // z uniform
+    auto cosine_cdf = [](double z) { return z * z; };  // P(cos theta < z) = z^2
+    const auto uniform = hemisphere_counts(mc::sample_hemisphere_uniform, uniform_cdf, n, 21);
+    const auto cosine = hemisphere_counts(mc::sample_hemisphere_cosine, cosine_cdf, n, 22);
+    const double alpha = mc::sidak_alpha(mc::family_alpha, 2);
+    const mc::TestReport u = mc::chi_square_test(uniform.observed, uniform.expected, alpha, 10);
+    const mc::TestReport c = mc::chi_square_test(cosine.observed, cosine.expected, alpha, 10);
+    MESSAGE(u, "\n", c);
+    CHECK_MESSAGE(u.passed(), u);
+    CHECK_MESSAGE(c.passed(), c);
+    // Controls: each sampler's counts against the other's law.
+    const mc::TestReport swapped = mc::chi_square_test(cosine.observed, uniform.expected, 1e-12, 10);
+    const mc::TestReport theta = mc::chi_square_test(
+        hemisphere_counts(
+            [](double u1, double u2) {  // theta uniform on [0, pi/2): too many near the pole
+                const double t = 0.5 * std::numbers::pi * u1, phi = 2 * std::numbers::pi * u2;
+                return glm::dvec3(std::sin(t) * std::cos(phi), std::sin(t) * std::sin(phi), std::cos(t));
+            },
+            uniform_cdf, n, 23)
+            .observed,
+        uniform.expected, 1e-12, 10);
+    CHECK_MESSAGE(swapped.rejected(), swapped);
+    CHECK_MESSAGE(theta.rejected(), theta);
+}
+
+TEST_CASE("the hemisphere densities integrate to 1 and vanish below the surface") {
+    // dw = dz dphi: the midpoint rule in z, exact in phi by symmetry.
+    double uniform = 0.0, cosine = 0.0;
+    const int n = 1000;
+    for (int j = 0; j < n; ++j) {
+        const double z = (j + 0.5) / n, r = std::sqrt(1 - z * z);
+        uniform += mc::uniform_hemisphere_pdf({r, 0.0, z}) * 2 * std::numbers::pi / n;
+        cosine += mc::cosine_hemisphere_pdf({0.0, r, z}) * 2 * std::numbers::pi / n;
+    }
+    CHECK(uniform == doctest::Approx(1.0).epsilon(1e-12));
+    CHECK(cosine == doctest::Approx(1.0).epsilon(1e-6));
+    CHECK(mc::uniform_hemisphere_pdf({0.0, 0.6, -0.8}) == 0.0);
+    CHECK(mc::cosine_hemisphere_pdf({0.0, 0.6, -0.8}) == 0.0);
+    for (double u = 0.03125; u < 1.0; u += 0.0625) {
+        CHECK(glm::length(mc::sample_hemisphere_uniform(u, 1 - u)) == doctest::Approx(1.0).epsilon(1e-14));
+        CHECK(glm::length(mc::sample_hemisphere_cosine(u, 1 - u)) == doctest::Approx(1.0).epsilon(1e-14));
+        CHECK(mc::sample_hemisphere_cosine(u, 1 - u).z > 0.0);
+    }
+}
+
+TEST_CASE("frame_about is orthonormal, right-handed and carries +z to n") {
+    mc::Pcg32 rng(2024, 24);
+    for (int k = 0; k < 1000; ++k) {
+        glm::dvec3 n = mc::sample_sphere_rejection(rng).value;
+        if (k == 0) n = {0, 0, -1};  // the one case that needs the sign
+        if (k == 1) n = {0, 0, 1};
+        const mc::Frame f = mc::frame_about(n);
+        CHECK(std::abs(glm::dot(f.t, f.b)) <= 1e-12);
+        CHECK(std::abs(glm::dot(f.t, f.n)) <= 1e-12);
+        CHECK(std::abs(glm::length(f.t) - 1) <= 1e-12);
+        CHECK(std::abs(glm::length(f.b) - 1) <= 1e-12);
+        CHECK(glm::length(glm::cross(f.t, f.b) - n) <= 1e-12);
+        CHECK(glm::length(mc::to_world(f, {0, 0, 1}) - n) <= 1e-15);
+        const glm::dvec3 w = mc::sample_hemisphere_cosine(mc::uniform_double(rng), mc::uniform_double(rng));
+        CHECK(glm::length(mc::to_local(f, mc::to_world(f, w)) - w) <= 1e-12);
+    }
 }

@@ -90,11 +90,6 @@ mc::TestReport mean_test(Sample sample, double exact, double alpha, int n = poin
     return mc::z_test("mean", s.mean, exact, s.standard_error(), alpha);
 }
 
-// A sum of `dof` squared z values against the chi-square law.
-mc::TestReport chi_square_report(double chi2, int dof, double alpha) {
-    return {"chi-square", chi2, double(dof), mc::chi_square_upper_tail(chi2, dof), alpha, "sum of z^2"};
-}
-
 // Eight z tests of single points, one chi-square test over a row of pixels,
 // four variance ratios and two fits of V_b.
 constexpr int family_size = 15;
@@ -197,9 +192,9 @@ TEST_CASE("the renderer is unbiased: each pixel's mean over seeds is its exact v
     }
     CHECK(umbra >= 20);
     CHECK(worst_grid_change <= 0.01);  // the grid is fine enough
-    const mc::TestReport r = chi_square_report(chi2, terms, family_level());
+    const mc::TestReport r = mc::z_squared_sum_test(chi2, terms, family_level());
     // A renderer that jittered its eye rays over [px - 1/2, px + 1/2) is caught.
-    const mc::TestReport shifted = chi_square_report(chi2_shifted, terms, 1e-12);
+    const mc::TestReport shifted = mc::z_squared_sum_test(chi2_shifted, terms, 1e-12);
     MESSAGE(r, "\nhalf a pixel off: ", shifted,
             "\n16 x 16 against 32 x 32 points, in standard errors: ", worst_grid_change,
             "; umbra pixels: ", umbra);
@@ -208,42 +203,16 @@ TEST_CASE("the renderer is unbiased: each pixel's mean over seeds is its exact v
 }
 // ANCHOR_END: tests-render
 
-// ANCHOR: region-variance
-// The variance of a region's pixels across K renders, averaged over the
-// region, with its standard error. Each pixel has its own streams, so the
-// pixels are independent, and a pixel's sample variance s^2 has the
-// standard error sqrt((mu4 - s^4)/K).
-struct RegionVariance {
-    double mean = 0.0, standard_error = 0.0;
-};
-RegionVariance region_variance(mc::RenderSettings s, int renders, std::uint64_t first_seed,
-                               bool vary_eye_rays) {
-    const mc::PixelRect& rect = *s.region;
-    std::vector<std::vector<double>> values((rect.x1 - rect.x0) * (rect.y1 - rect.y0));
-    for (int k = 0; k < renders; ++k) {
-        s.shadow_seed = first_seed + k;
-        if (vary_eye_rays) s.seed = first_seed + k;
-        const mc::Rendering r = mc::render(scene, camera, s);
-        for (int y = rect.y0, i = 0; y < rect.y1; ++y)
-            for (int x = rect.x0; x < rect.x1; ++x) values[i++].push_back(r.irradiance_at(x, y));
-    }
-    double sum = 0.0, error2 = 0.0;
-    for (const std::vector<double>& v : values) {
-        const mc::SampleMoments m = mc::sample_moments(v);
-        sum += m.variance;
-        error2 += std::pow(m.variance_standard_error(), 2);
-    }
-    return {sum / values.size(), std::sqrt(error2) / values.size()};
-}
-
+// ANCHOR: one-over-m
 // Is M V(M) / V(1) = 1? The ratio's standard error by the delta method.
-mc::TestReport one_over_m_test(const RegionVariance& v1, const RegionVariance& vm, int m, double alpha) {
+mc::TestReport one_over_m_test(const mc::RegionVariance& v1, const mc::RegionVariance& vm, int m,
+                               double alpha) {
     const double ratio = m * vm.mean / v1.mean;
     const double se = ratio * std::hypot(vm.standard_error / vm.mean, v1.standard_error / v1.mean);
     const std::string what = "ratio M V(M)/V(1) for M = " + std::to_string(m);
     return mc::z_test(what, ratio, 1.0, se, alpha);
 }
-// ANCHOR_END: region-variance
+// ANCHOR_END: one-over-m
 
 // ANCHOR: tests-noise
 TEST_CASE("the shadow rays' noise falls like 1/M") {
@@ -251,11 +220,11 @@ TEST_CASE("the shadow rays' noise falls like 1/M") {
     mc::RenderSettings s = chapter_settings(1, 7, 0);
     s.region = penumbra_region;
     const int renders = 40;
-    const RegionVariance v1 = region_variance(s, renders, 1000, false);
+    const mc::RegionVariance v1 = mc::region_variance(scene, camera, s, renders, 1000, false);
     for (const int m : {4, 16, 64}) {
         s.shadow_rays = m;
-        const mc::TestReport r =
-            one_over_m_test(v1, region_variance(s, renders, 1000 * m, false), m, family_level());
+        const mc::TestReport r = one_over_m_test(
+            v1, mc::region_variance(scene, camera, s, renders, 1000 * m, false), m, family_level());
         MESSAGE(r);
         CHECK_MESSAGE(r.passed(), r);
     }
@@ -269,9 +238,9 @@ TEST_CASE("with the eye rays' jitter the noise stops falling where V_b is large"
          {std::pair{penumbra_region, false}, std::pair{edge_region, true}}) {
         mc::RenderSettings s = chapter_settings(1, 0, 0);
         s.region = rect;
-        const RegionVariance v1 = region_variance(s, renders, 200000, true);
+        const mc::RegionVariance v1 = mc::region_variance(scene, camera, s, renders, 200000, true);
         s.shadow_rays = 64;
-        const RegionVariance v64 = region_variance(s, renders, 300000, true);
+        const mc::RegionVariance v64 = mc::region_variance(scene, camera, s, renders, 300000, true);
         const double v_b = n * (64 * v64.mean - v1.mean) / 63, v_w = n * 64 * (v1.mean - v64.mean) / 63;
         const double v_b_se = n * std::hypot(64 * v64.standard_error, v1.standard_error) / 63;
         double exact_v_b = 0.0, coarse_v_b = 0.0;

@@ -303,8 +303,7 @@ TEST_CASE("means of samples that are not independent are caught") {
     for (const CurvePoint& p : variance_curve(repeated_pairs_mean, repetitions, rng))
         chi2 +=
             std::pow((p.n * p.v.variance - x_squared_variance) / (p.n * p.v.variance_standard_error()), 2);
-    const double dof = static_cast<double>(sample_counts.size());
-    const mc::TestReport level{"chi-square", chi2, dof, mc::chi_square_upper_tail(chi2, dof), 1e-12, ""};
+    const mc::TestReport level = mc::z_squared_sum_test(chi2, static_cast<int>(sample_counts.size()), 1e-12);
     CHECK_MESSAGE(level.rejected(), level);
 }
 // ANCHOR_END: tests-curves
