@@ -173,14 +173,17 @@ constexpr int repetitions = 400;  // of each N-sample mean
 // ANCHOR: tests-properties
 TEST_CASE("the moments of the x^2 estimator by quadrature") {
     // E[(Y - 1/3)^k] for k = 1, 2, 4 by the midpoint rule: 0, 4/45 and 16/945.
-    auto central_moment = [](int k) {
-        double sum = 0.0;
-        for (int i = 0; i < 100000; ++i) sum += std::pow(std::pow((i + 0.5) / 100000, 2) - 1.0 / 3.0, k);
-        return sum / 100000;
-    };
-    CHECK(std::abs(central_moment(1)) <= 1e-10);
-    CHECK(std::abs(central_moment(2) - x_squared_variance) <= 1e-10);
-    CHECK(std::abs(central_moment(4) - x_squared_mu4) <= 1e-10);
+    const int n = 100000;
+    double m1 = 0.0, m2 = 0.0, m4 = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double x = (i + 0.5) / n, d = x * x - 1.0 / 3.0;
+        m1 += d;
+        m2 += d * d;
+        m4 += d * d * d * d;
+    }
+    CHECK(std::abs(m1 / n) <= 1e-10);
+    CHECK(std::abs(m2 / n - x_squared_variance) <= 1e-10);
+    CHECK(std::abs(m4 / n - x_squared_mu4) <= 1e-10);
 }
 
 TEST_CASE("one sample of the x^2 estimator has variance 4/45") {
