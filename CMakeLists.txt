@@ -33,4 +33,8 @@ include(tests/cmake/doctest_ctest.cmake)
 
 add_subdirectory(common)
 add_subdirectory(chapters)
-add_subdirectory(tests)
+# Exercise mode changes the chapters only: the tests of common/, the book
+# and the command line are the release build's, and are not built twice.
+if(NOT MCBOOK_EXERCISES)
+  add_subdirectory(tests)
+endif()

@@ -15,7 +15,11 @@ find_package(Threads REQUIRED)
 target_link_libraries(mc PUBLIC glm::glm Threads::Threads mcbook_flags)
 target_compile_definitions(mc PRIVATE MCBOOK_FONT="${MCBOOK_FONT}")
 
-# The chapter runner: doctest's implementation and the shared main logic.
+# doctest's implementation, shared by the chapters and the unit tests.
+add_library(mc_doctest STATIC doctest.cpp)
+target_link_libraries(mc_doctest PUBLIC doctest::doctest mcbook_flags)
+
+# The chapter runner: the main logic every chapter shares.
 add_library(mc_chapter STATIC chapter.cpp)
-target_link_libraries(mc_chapter PUBLIC mc doctest::doctest)
+target_link_libraries(mc_chapter PUBLIC mc mc_doctest)
 target_compile_definitions(mc_chapter PRIVATE MCBOOK_FIGURES_DIR="${MCBOOK_FIGURES_DIR}")
