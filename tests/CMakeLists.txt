@@ -14,7 +14,7 @@ add_executable(common_tests
   test_render.cpp
   test_book.cpp
 )
-target_link_libraries(common_tests PRIVATE mc book doctest::doctest)
+target_link_libraries(common_tests PRIVATE mc book mc_doctest)
 target_include_directories(common_tests SYSTEM PRIVATE ${MCBOOK_STB_INCLUDE_DIR})
 # One ctest test for the whole suite: doctest names any failing case itself.
 add_test(NAME "common: unit tests of common/" COMMAND common_tests --no-intro --no-version)
@@ -87,4 +87,13 @@ if(MCBOOK_CHAPTERS)
   set_tests_properties("cli: --exit runs the assertions and writes nothing" "cli: --help prints the usage"
     PROPERTIES LABELS cli)
   set_tests_properties("cli: --help prints the usage" PROPERTIES PASS_REGULAR_EXPRESSION "Usage: ch[0-9]+ .*--out DIR")
+endif()
+
+# --- benchmarks: speed, measured; never run by ctest -------------------------
+# `cmake --build --preset release --target bench`, then build/bin/bench. Only
+# offered where Google Benchmark is found (Debian: libbenchmark-dev).
+find_package(benchmark QUIET)
+if(benchmark_FOUND AND NOT MCBOOK_SANITIZE)
+  add_executable(bench EXCLUDE_FROM_ALL bench/bench.cpp)
+  target_link_libraries(bench PRIVATE mc benchmark::benchmark)
 endif()
