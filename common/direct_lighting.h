@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "rng.h"
+#include "sampling.h"
 #include "scene.h"
 
 namespace mc {
@@ -108,5 +109,25 @@ inline double estimate_irradiance(const Scene& scene, const dvec3& x, const dvec
 using IrradianceEstimator =
     std::function<double(const Scene&, const dvec3& x, const dvec3& n, int samples, Pcg32&, RayCount&)>;
 // ANCHOR_END: irradiance-estimator
+
+// ANCHOR: hemisphere-sample
+// One sample of E = integral over the hemisphere about frame.n of
+// L_i(w) cos(theta) dw, from a direction (chapter 9): w uniform, p = 1/(2 pi),
+// or cosine-weighted, p = cos(theta)/pi, and the sample L_i(w) cos(theta) / p(w).
+// cos(theta) is the local z, the same number the density is computed from,
+// so where L_i is constant a cosine-weighted sample is pi L_i to rounding.
+// `radiance` is L_i as a function of the direction in the world.
+enum class Directions { uniform, cosine };
+
+template <class Radiance>
+double hemisphere_sample(Radiance radiance, const Frame& frame, Directions d, Pcg32& rng) {
+    const double u1 = uniform_double(rng), u2 = uniform_double(rng);
+    const bool cosine = d == Directions::cosine;
+    const dvec3 local = cosine ? sample_hemisphere_cosine(u1, u2) : sample_hemisphere_uniform(u1, u2);
+    const double p = cosine ? cosine_hemisphere_pdf(local) : uniform_hemisphere_pdf(local);
+    if (p == 0.0) return 0.0;  // on the rim (probability 0): cos(theta) = 0
+    return radiance(to_world(frame, local)) * local.z / p;
+}
+// ANCHOR_END: hemisphere-sample
 
 }  // namespace mc

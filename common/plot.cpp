@@ -462,6 +462,16 @@ std::string power_of_ten_label(int exponent) {
     return s;
 }
 
+std::string with_commas(std::uint64_t n) {
+    const std::string digits = std::to_string(n);
+    std::string out;
+    for (std::size_t i = 0; i < digits.size(); ++i) {
+        if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
+        out += digits[i];
+    }
+    return out;
+}
+
 std::string tick_label(double value, double step) {
     step = std::abs(step);
     if (!(step > 0)) step = 1;

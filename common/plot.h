@@ -5,6 +5,7 @@
 //
 // Coordinates: a Canvas is measured in pixels, origin top left, y down.
 // A Plot maps data coordinates (x right, y up) into a rectangle of the canvas.
+#include <cstdint>
 #include <functional>
 #include <span>
 #include <string>
@@ -193,5 +194,7 @@ std::vector<double> nice_ticks(double lo, double hi, int max_count = 7);
 std::string tick_label(double value, double step);
 // Ten to an integer power, with a superscript exponent: "10⁻³".
 std::string power_of_ten_label(int exponent);
+// A count with its thousands separated, for figure text: "17,946,048".
+std::string with_commas(std::uint64_t n);
 
 }  // namespace mc

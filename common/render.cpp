@@ -45,9 +45,8 @@ private:
     bool shown_ = false;
 };
 
-}  // namespace
-
-Rendering render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+// The settings' region (the whole film if none), after checking the settings.
+PixelRect checked_region(const RenderSettings& settings) {
     if (settings.width < 1 || settings.height < 1 || settings.eye_rays < 1 || settings.shadow_rays < 1 ||
         settings.threads < 1)
         throw std::invalid_argument("render: sizes, ray counts and threads must be at least 1");
@@ -55,7 +54,13 @@ Rendering render(const Scene& scene, const Camera& camera, const RenderSettings&
     if (region.x0 < 0 || region.y0 < 0 || region.x1 > settings.width || region.y1 > settings.height ||
         region.x0 >= region.x1 || region.y0 >= region.y1)
         throw std::invalid_argument("render: the region must be a non-empty part of the image");
+    return region;
+}
 
+}  // namespace
+
+Rendering render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+    const PixelRect region = checked_region(settings);
     Rendering result;
     result.image = Image(settings.width, settings.height);
     result.irradiance.assign(static_cast<std::size_t>(settings.width) * settings.height, 0.0);
@@ -93,16 +98,19 @@ RegionVariance region_variance(const Scene& scene, const Camera& camera, RenderS
                                std::uint64_t first_seed, bool vary_eye_rays) {
     if (!settings.region || renders < 2)
         throw std::invalid_argument("region_variance: needs a region and 2 renders");
-    const PixelRect rect = *settings.region;
+    const PixelRect rect = checked_region(settings);
     std::vector<std::vector<double>> values(static_cast<std::size_t>(rect.x1 - rect.x0) *
                                             (rect.y1 - rect.y0));
+    // The region's pixels exactly as render() makes them, without an image
+    // of the whole film for every render.
+    RayCount rays;
     for (int k = 0; k < renders; ++k) {
         settings.shadow_seed = first_seed + k;
         if (vary_eye_rays) settings.seed = first_seed + k;
-        const Rendering r = render(scene, camera, settings);
         std::size_t i = 0;
         for (int y = rect.y0; y < rect.y1; ++y)
-            for (int x = rect.x0; x < rect.x1; ++x) values[i++].push_back(r.irradiance_at(x, y));
+            for (int x = rect.x0; x < rect.x1; ++x)
+                values[i++].push_back(render_pixel(scene, camera, settings, x, y, rays).irradiance);
     }
     double sum = 0.0, error2 = 0.0;
     for (const std::vector<double>& v : values) {

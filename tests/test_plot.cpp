@@ -352,6 +352,11 @@ TEST_CASE("ticks: any range gets a 1-2-5 step inside it") {
 }
 
 TEST_CASE("ticks: numbers are written compactly") {
+    CHECK(mc::with_commas(0) == "0");
+    CHECK(mc::with_commas(999) == "999");
+    CHECK(mc::with_commas(1000) == "1,000");
+    CHECK(mc::with_commas(17946048) == "17,946,048");
+    CHECK(mc::with_commas(18446744073709551615ull) == "18,446,744,073,709,551,615");
     CHECK(mc::tick_label(0, 0.5) == "0");
     CHECK(mc::tick_label(0.5, 0.5) == "0.5");
     CHECK(mc::tick_label(1, 0.5) == "1");

@@ -2,8 +2,10 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <stdexcept>
+#include <vector>
 
 #include "direct_lighting.h"
 #include "render.h"
@@ -274,4 +276,67 @@ TEST_CASE("the exact pixel values are the exact irradiance averaged over the foo
         mc::exact_pixel(scene, camera, 360, 270, std::floor(film.x * 360), std::floor(film.y * 270), 16);
     CHECK(dark.mean == 0.0);
     CHECK(dark.variance == 0.0);
+}
+
+TEST_CASE("region_variance is the variance of the region's pixels across whole renders") {
+    const mc::Scene scene = mc::shadow_scene();
+    const mc::Camera camera = mc::shadow_scene_camera();
+    mc::RenderSettings s = small_render();
+    const mc::PixelRect rect{20, 18, 26, 22};
+    for (const bool vary_eye_rays : {false, true}) {
+        std::vector<std::vector<double>> values(6 * 4);
+        for (int k = 0; k < 5; ++k) {
+            mc::RenderSettings r = s;
+            r.shadow_seed = 70 + k;
+            if (vary_eye_rays) r.seed = 70 + k;
+            const mc::Rendering whole = mc::render(scene, camera, r);
+            for (int y = rect.y0, i = 0; y < rect.y1; ++y)
+                for (int x = rect.x0; x < rect.x1; ++x) values[i++].push_back(whole.irradiance_at(x, y));
+        }
+        double mean = 0.0, error2 = 0.0;
+        for (const std::vector<double>& v : values) {
+            const mc::SampleMoments m = mc::sample_moments(v);
+            mean += m.variance / 24;
+            error2 += m.variance_standard_error() * m.variance_standard_error();
+        }
+        s.region = rect;
+        const mc::RegionVariance v = mc::region_variance(scene, camera, s, 5, 70, vary_eye_rays);
+        CHECK(v.mean == doctest::Approx(mean).epsilon(1e-12));
+        CHECK(v.standard_error == doctest::Approx(std::sqrt(error2) / 24).epsilon(1e-12));
+        CHECK(v.mean > 0.0);
+        s.region.reset();
+    }
+    s.region = mc::PixelRect{40, 0, 49, 10};
+    CHECK_THROWS_AS(mc::region_variance(scene, camera, s, 5, 1, true), std::invalid_argument);
+    s.region.reset();
+    CHECK_THROWS_AS(mc::region_variance(scene, camera, s, 5, 1, true), std::invalid_argument);
+}
+
+TEST_CASE("a render calls the settings' estimator for each eye ray that meets the floor or the blocker") {
+    const mc::Scene scene = mc::shadow_scene();
+    const mc::Camera camera = mc::shadow_scene_camera();
+    mc::RenderSettings s = small_render();
+    s.threads = 1;  // the estimator below counts its calls in a plain int
+    int calls = 0;
+    s.estimator = [&calls](const mc::Scene&, const dvec3&, const dvec3& n, int samples, mc::Pcg32&,
+                           mc::RayCount& rays) {
+        ++calls;
+        rays.shadow += static_cast<std::uint64_t>(samples);
+        return n.z > 0.0 ? 2.0 : 3.0;  // the floor and the blocker's top; the blocker's sides
+    };
+    const mc::Rendering r = mc::render(scene, camera, s);
+    int lit = 0;
+    bool values_right = true;
+    for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x) {
+            const double e = r.irradiance_at(x, y);
+            // The mean over 2 eye rays of 0 (missed), 2 or 3: a sum in {0, 2, 3, 4, 5, 6}.
+            const double sum = 2.0 * e;
+            values_right &= sum == std::round(sum) && sum != 1.0 && sum <= 6.0;
+            lit += e > 0.0;
+        }
+    CHECK(values_right);
+    CHECK(lit > 0);
+    CHECK(r.rays.shadow == static_cast<std::uint64_t>(calls) * 3u);
+    CHECK(static_cast<std::uint64_t>(calls) < r.rays.eye);  // some eye rays miss, or meet the light
 }

@@ -366,15 +366,6 @@ TEST_SUITE("exercise") {
 // ---------------------------------------------------------------------------
 // The figure: the three renders, and one row through the penumbra.
 
-std::string with_commas(std::uint64_t n) {
-    std::string digits = std::to_string(n), out;
-    for (std::size_t i = 0; i < digits.size(); ++i) {
-        if (i > 0 && (digits.size() - i) % 3 == 0) out += ',';
-        out += digits[i];
-    }
-    return out;
-}
-
 void draw(mc::ChapterRun& run) {
     const std::uint64_t seed = run.rng(1).next_u32(), shadow_seed = run.rng(2).next_u32();
     const int counts[] = {1, 16, 64};
@@ -400,8 +391,8 @@ void draw(mc::ChapterRun& run) {
                         (counts[k] == 1 ? " shadow ray" : " shadow rays"),
                     17, mc::palette::black, mc::Align::center);
         canvas.text(left[k] + width / 2.0, top + height + 48,
-                    with_commas(renders[k].rays.eye) + " eye rays, " + with_commas(renders[k].rays.shadow) +
-                        " shadow rays",
+                    mc::with_commas(renders[k].rays.eye) + " eye rays, " +
+                        mc::with_commas(renders[k].rays.shadow) + " shadow rays",
                     15, mc::palette::grey, mc::Align::center);
     }
 
