@@ -1,0 +1,608 @@
+// Chapter 9: sampling directions wastes samples.
+// The irradiance at one point estimated three ways at equal sample counts:
+// uniform directions over the hemisphere, cosine-weighted directions, and
+// points chosen uniformly on the light (chapter 7), against the closed forms
+// for a disk light; and the shadow scene rendered the same three ways.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
+
+#include "chapter.h"
+#include "direct_lighting.h"
+#include "goodness_of_fit.h"
+#include "plot.h"
+#include "render.h"
+#include "sampling.h"
+#include "scene.h"
+#include "stats.h"
+
+namespace {
+
+using mc::dvec3;
+constexpr double pi = std::numbers::pi;
+
+const mc::Scene scene = mc::shadow_scene();
+const mc::Camera camera = mc::shadow_scene_camera();
+const dvec3 up(0.0, 0.0, 1.0);
+
+// ANCHOR: disk-light
+// A disk light of radius r and radiance L, parallel to the floor at height h
+// and centred above the point x = 0 (normal +z) where the chapter estimates E.
+// Seen from x it fills the cap of directions with cos(theta) > cos(a), tan a = r/h.
+struct DiskLight {
+    double radius = 0.5, height = 1.0, radiance = 1.0;
+    double cos_a() const { return height / std::hypot(radius, height); }
+};
+
+// L_i(0, w): L if the ray from the origin along w meets the disk, else 0.
+double disk_incident_radiance(const DiskLight& d, const dvec3& w) {
+    if (w.z <= 0.0) return 0.0;
+    const double t = d.height / w.z, x = t * w.x, y = t * w.y;
+    return x * x + y * y < d.radius * d.radius ? d.radiance : 0.0;
+}
+// ANCHOR_END: disk-light
+
+// ANCHOR: direction-sample
+// One sample of E(x) from a direction (common/direct_lighting.h), in the
+// frame of the normal n. `incident` is L_i(x, .). Every direction is traced,
+// whether it reaches the light or not: one ray each.
+template <class Radiance>
+double direction_sample(Radiance incident, const dvec3& n, mc::Directions d, mc::Pcg32& rng,
+                        mc::RayCount& rays) {
+    ++rays.shadow;
+    return mc::hemisphere_sample(incident, mc::frame_about(n), d, rng);
+}
+
+// The renderer's hook: E(x) in the shadow scene from `samples` directions.
+mc::IrradianceEstimator directional_estimator(mc::Directions d) {
+    return [d](const mc::Scene& s, const dvec3& x, const dvec3& n, int samples, mc::Pcg32& rng,
+               mc::RayCount& rays) {
+        const auto incident = [&](const dvec3& w) { return mc::incident_radiance(s, x, w); };
+        double sum = 0.0;
+        for (int j = 0; j < samples; ++j) sum += direction_sample(incident, n, d, rng, rays);
+        return sum / samples;
+    };
+}
+// ANCHOR_END: direction-sample
+
+// ANCHOR: disk-area-sample
+// Chapter 7's estimator for the disk: y uniform on it, p_A = 1 / (pi r^2), and
+// L cos(theta) cos(theta') / (|x-y|^2 p_A), where cos(theta) = cos(theta') =
+// h / |x-y| for parallel planes. Its shadow ray is counted like the others.
+double disk_area_sample(const DiskLight& d, mc::Pcg32& rng, mc::RayCount& rays) {
+    const double u1 = mc::uniform_double(rng), u2 = mc::uniform_double(rng);
+    const glm::dvec2 p = d.radius * mc::sample_disk_concentric(u1, u2);
+    const double distance2 = glm::dot(p, p) + d.height * d.height;
+    const double cosine = d.height / std::sqrt(distance2);
+    ++rays.shadow;
+    return d.radiance * cosine * cosine / distance2 * (pi * d.radius * d.radius);
+}
+// ANCHOR_END: disk-area-sample
+
+// ANCHOR: closed-forms
+// The exact irradiance below the disk, the variance of one sample of each
+// method, and the probability that a direction reaches the light. With c =
+// cos a and s^2 = sin^2 a: E = pi L s^2; uniform E[Y^2] = 4 pi^2 L^2 (1 - c^3)/3;
+// cosine Y = pi L or 0; area E[Y^2] = (pi^2 L^2 / 3) t (1 - (1+t)^-3), t = r^2/h^2.
+struct DiskExact {
+    double irradiance, uniform, cosine, area;  // E, and V[Y] of each method
+    double uniform_hit, cosine_hit;            // P(the direction reaches the light)
+};
+
+DiskExact disk_exact(const DiskLight& d) {
+    const double c = d.cos_a(), s2 = 1.0 - c * c, l2 = d.radiance * d.radiance;
+    const double t = d.radius * d.radius / (d.height * d.height), e = pi * d.radiance * s2;
+    return {.irradiance = e,
+            .uniform = 4.0 * pi * pi * l2 * (1.0 - c * c * c) / 3.0 - e * e,
+            .cosine = pi * pi * l2 * s2 * c * c,
+            .area = pi * pi * l2 / 3.0 * t * (1.0 - std::pow(1.0 + t, -3.0)) - e * e,
+            .uniform_hit = 1.0 - c,
+            .cosine_hit = s2};
+}
+// ANCHOR_END: closed-forms
+
+// The three methods at the disk's point, one sample at a time.
+enum class Method { uniform, cosine, area };
+const std::string method_names[] = {"uniform directions", "cosine-weighted directions", "area sampling"};
+
+double disk_sample(const DiskLight& d, Method m, mc::Pcg32& rng, mc::RayCount& rays) {
+    if (m == Method::area) return disk_area_sample(d, rng, rays);
+    const auto incident = [&](const dvec3& w) { return disk_incident_radiance(d, w); };
+    return direction_sample(
+        incident, up, m == Method::uniform ? mc::Directions::uniform : mc::Directions::cosine, rng, rays);
+}
+
+// ANCHOR: efficiency
+// n samples of one method: their moments, and the efficiency 1 / (V c) with
+// c the rays counted per sample; its standard error comes from V's alone.
+struct Measured {
+    mc::SampleMoments moments;
+    double rays_per_sample = 0.0, hit_fraction = 0.0;
+    double efficiency() const { return 1.0 / (moments.variance * rays_per_sample); }
+    double efficiency_se() const {
+        return efficiency() * moments.variance_standard_error() / moments.variance;
+    }
+};
+
+Measured measure(const DiskLight& d, Method m, int n, mc::Pcg32& rng) {
+    std::vector<double> ys(n);
+    mc::RayCount rays;
+    int hits = 0;
+    for (double& y : ys) hits += (y = disk_sample(d, m, rng, rays)) > 0.0;
+    return {mc::sample_moments(ys), double(rays.shadow) / n, double(hits) / n};
+}
+// ANCHOR_END: efficiency
+
+// ANCHOR: mistakes
+// Two wrong directional samples for the negative controls: uniform directions
+// without the cosine, which estimate L times the solid angle 2 pi (1 - cos a);
+// and cosine-weighted directions divided by the uniform density 1 / (2 pi),
+// which estimate 2 L times the integral of cos^2, 4 pi L (1 - cos^3 a) / 3.
+enum class Mistake { no_cosine, wrong_pdf };
+double mistaken_sample(const DiskLight& d, Mistake m, mc::Pcg32& rng) {
+    const double u1 = mc::uniform_double(rng), u2 = mc::uniform_double(rng);
+    const dvec3 w = m == Mistake::no_cosine ? mc::sample_hemisphere_uniform(u1, u2)
+                                            : mc::sample_hemisphere_cosine(u1, u2);
+    if (w.z <= 0.0) return 0.0;
+    const double weight = m == Mistake::no_cosine ? 1.0 : w.z;
+    return disk_incident_radiance(d, w) * weight / mc::uniform_hemisphere_pdf(w);
+}
+// ANCHOR_END: mistakes
+
+// A wrong sampler for the controls: theta uniform on [0, pi/2), too many
+// directions near the pole.
+dvec3 sample_theta_uniform(double u1, double u2) {
+    const double theta = 0.5 * pi * u1, phi = 2.0 * pi * u2;
+    return {std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+}
+
+// Two Kolmogorov-Smirnov tests, six z tests at the disk, two of the controls'
+// own predictions, four binomial tests, two efficiency orderings and three z
+// tests in the shadow scene.
+constexpr int family_size = 19;
+double family_level() { return mc::sidak_alpha(mc::family_alpha, family_size); }
+
+const DiskLight disk;                                         // r = 0.5, h = 1, L = 1
+const dvec3 lit_point(-1.0, 0.3, 0.0);                        // sees the whole light
+const dvec3 penumbra_point(-0.25, 0.55, 0.0);                 // chapter 0's: a corner of the light hidden
+constexpr int width = 320, height = 240, light_samples = 16;  // the renders: 4 eye rays x 16 samples
+
+// ANCHOR: tests-exact
+// The moments by the midpoint rule, independently of the closed forms: in
+// theta over [0, a) and [a, pi/2) (the integrand is constant in phi), with
+// L_i from the disk itself; and over the radius rho of the disk for area
+// sampling, where a sample at rho is pi r^2 L h^2 / (rho^2 + h^2)^2 with density 2 rho / r^2.
+struct Quadrature {
+    double irradiance = 0, uniform2 = 0, cosine2 = 0, uniform_hit = 0, cosine_hit = 0;  // E, E[Y^2], P(hit)
+    double area_mean = 0, area2 = 0;
+};
+
+Quadrature disk_quadrature(const DiskLight& d, int cells) {
+    Quadrature q;
+    const double a = std::acos(d.cos_a());
+    for (const auto& [lo, hi] : {std::pair{0.0, a}, std::pair{a, 0.5 * pi}})
+        for (int i = 0; i < cells; ++i) {
+            const double h = (hi - lo) / cells, theta = lo + (i + 0.5) * h;
+            const dvec3 w(std::sin(theta), 0.0, std::cos(theta));
+            const double l = disk_incident_radiance(d, w), dw = 2.0 * pi * std::sin(theta) * h;
+            const double pu = mc::uniform_hemisphere_pdf(w), pc = mc::cosine_hemisphere_pdf(w);
+            q.irradiance += l * w.z * dw;
+            q.uniform2 += std::pow(l * w.z / pu, 2) * pu * dw;
+            q.cosine2 += std::pow(l * w.z / pc, 2) * pc * dw;
+            q.uniform_hit += (l > 0.0) * pu * dw;
+            q.cosine_hit += (l > 0.0) * pc * dw;
+        }
+    for (int i = 0; i < cells; ++i) {
+        const double h = d.radius / cells, rho = (i + 0.5) * h, hh = d.height * d.height;
+        const double y = pi * d.radius * d.radius * d.radiance * hh / std::pow(rho * rho + hh, 2);
+        const double p = 2.0 * rho / (d.radius * d.radius) * h;
+        q.area_mean += y * p, q.area2 += y * y * p;
+    }
+    return q;
+}
+
+int quadrature_cells = 100000;  // not constexpr: keeps the loops out of the compiler's reach
+
+TEST_CASE("the closed forms at the disk agree with quadrature") {
+    const DiskExact e = disk_exact(disk);
+    const Quadrature q = disk_quadrature(disk, quadrature_cells);
+    CHECK(std::abs(e.irradiance - pi / 5) <= 1e-15);
+    CHECK(std::abs(q.irradiance - e.irradiance) <= 1e-9);
+    CHECK(std::abs(q.area_mean - e.irradiance) <= 1e-9);
+    CHECK(std::abs(q.uniform2 - e.irradiance * e.irradiance - e.uniform) <= 1e-8);
+    CHECK(std::abs(q.cosine2 - e.irradiance * e.irradiance - e.cosine) <= 1e-8);
+    CHECK(std::abs(q.area2 - e.irradiance * e.irradiance - e.area) <= 1e-9);
+    CHECK(std::abs(q.uniform_hit - e.uniform_hit) <= 1e-9);
+    CHECK(std::abs(q.cosine_hit - e.cosine_hit) <= 1e-9);
+    CHECK(std::abs(e.area - 0.0065797) <= 5e-8);
+    MESSAGE("E = ", e.irradiance, "; V uniform ", e.uniform, ", cosine ", e.cosine, ", area ", e.area,
+            "; P(hit) uniform ", e.uniform_hit, ", cosine ", e.cosine_hit);
+}
+// ANCHOR_END: tests-exact
+
+// ANCHOR: tests-samplers
+TEST_CASE("directions about a tilted normal have the laws of their samplers") {
+    // Archimedes: cos(theta) uniform. Malley: sin^2(theta), the disk's r^2, uniform.
+    const dvec3 n = glm::normalize(dvec3(0.3, -0.5, 0.8));
+    const mc::Frame f = mc::frame_about(n);
+    const int count = 100000;
+    mc::Pcg32 rng(2024, 1);
+    std::vector<double> uniform(count), cosine(count), theta(count);
+    const auto cos_theta = [&](auto sample) {  // fresh uniform numbers for every direction
+        const double u1 = mc::uniform_double(rng), u2 = mc::uniform_double(rng);
+        return glm::dot(mc::to_world(f, sample(u1, u2)), n);
+    };
+    for (int i = 0; i < count; ++i) {
+        uniform[i] = cos_theta(mc::sample_hemisphere_uniform);
+        cosine[i] = cos_theta(mc::sample_hemisphere_cosine);
+        theta[i] = cos_theta(sample_theta_uniform);
+    }
+    const auto cdf_uniform = [](double c) { return std::clamp(c, 0.0, 1.0); };
+    const auto cdf_cosine = [](double c) { return std::clamp(c * c, 0.0, 1.0); };
+    const mc::TestReport u = mc::kolmogorov_smirnov_test(uniform, cdf_uniform, family_level());
+    const mc::TestReport c = mc::kolmogorov_smirnov_test(cosine, cdf_cosine, family_level());
+    const mc::TestReport wrong = mc::kolmogorov_smirnov_test(theta, cdf_uniform, 1e-12);
+    MESSAGE("uniform: ", u, "\ncosine: ", c, "\ntheta uniform: ", wrong);
+    CHECK_MESSAGE(u.passed(), u);
+    CHECK_MESSAGE(c.passed(), c);
+    CHECK_MESSAGE(wrong.rejected(), wrong);
+}
+// ANCHOR_END: tests-samplers
+
+// ANCHOR: tests-disk
+TEST_CASE("at the disk each method is unbiased and has its closed-form variance") {
+    const DiskExact e = disk_exact(disk);
+    const double exact_variance[] = {e.uniform, e.cosine, e.area};
+    const int n = 200000;
+    for (const Method method : {Method::uniform, Method::cosine, Method::area}) {
+        const int k = static_cast<int>(method);
+        mc::Pcg32 rng(2024, 10 + k);
+        const Measured s = measure(disk, method, n, rng);
+        const mc::SampleMoments& y = s.moments;
+        const mc::TestReport mean =
+            mc::z_test("mean", y.mean, e.irradiance, y.standard_error(), family_level());
+        const mc::TestReport variance = mc::z_test("variance", y.variance, exact_variance[k],
+                                                   y.variance_standard_error(), family_level());
+        MESSAGE(method_names[k], ": ", mean, "\n", variance);
+        CHECK_MESSAGE(mean.passed(), mean);
+        CHECK_MESSAGE(variance.passed(), variance);
+        CHECK(s.rays_per_sample == 1.0);  // one ray per sample, hit or miss
+    }
+}
+
+TEST_CASE("a directional estimator without the cosine or with the wrong pdf is caught") {
+    const DiskExact e = disk_exact(disk);
+    const double c = disk.cos_a();
+    const double predicted[] = {2.0 * pi * (1.0 - c), 4.0 * pi * (1.0 - c * c * c) / 3.0};
+    const int n = 500000;
+    for (const Mistake mistake : {Mistake::no_cosine, Mistake::wrong_pdf}) {
+        const int k = static_cast<int>(mistake);
+        mc::Pcg32 rng(2024, 20 + k);
+        std::vector<double> ys(n);
+        for (double& y : ys) y = mistaken_sample(disk, mistake, rng);
+        const mc::SampleMoments y = mc::sample_moments(ys);
+        const mc::TestReport wrong = mc::z_test("mean", y.mean, e.irradiance, y.standard_error(), 1e-12);
+        const mc::TestReport own =
+            mc::z_test("mean", y.mean, predicted[k], y.standard_error(), family_level());
+        MESSAGE((k == 0 ? "no cosine: " : "wrong pdf: "), wrong, "\nagainst its own prediction: ", own);
+        CHECK_MESSAGE(wrong.rejected(), wrong);
+        CHECK_MESSAGE(own.passed(), own);
+    }
+}
+// ANCHOR_END: tests-disk
+
+// ANCHOR: tests-hits
+TEST_CASE("the fraction of directions that reach the light is its share of the hemisphere") {
+    const DiskExact e = disk_exact(disk);
+    const int n = 200000;
+    mc::Pcg32 rng(2024, 30);
+    const Measured uniform = measure(disk, Method::uniform, n, rng);
+    const Measured cosine = measure(disk, Method::cosine, n, rng);
+    const auto hits = [&](const Measured& s) { return std::llround(s.hit_fraction * n); };
+    const mc::TestReport u = mc::binomial_test(hits(uniform), n, e.uniform_hit, family_level());
+    const mc::TestReport c = mc::binomial_test(hits(cosine), n, e.cosine_hit, family_level());
+    // The shadow scene's rectangle: Omega / (2 pi) for uniform directions; for
+    // cosine-weighted ones the projected solid angle over pi, which is E / (pi L).
+    CHECK(mc::shadowed_irradiance(scene, lit_point) == mc::unoccluded_irradiance(scene, lit_point, up));
+    const double omega = mc::polygon_solid_angle(mc::light_vertices(scene), lit_point);
+    const double projected = mc::unoccluded_irradiance(scene, lit_point, up) / scene.radiance;
+    std::int64_t scene_hits[2] = {0, 0};
+    mc::RayCount rays;
+    for (const mc::Directions d : {mc::Directions::uniform, mc::Directions::cosine}) {
+        const auto incident = [&](const dvec3& w) { return mc::incident_radiance(scene, lit_point, w); };
+        for (int i = 0; i < n; ++i) scene_hits[int(d)] += direction_sample(incident, up, d, rng, rays) > 0.0;
+    }
+    const mc::TestReport su = mc::binomial_test(scene_hits[0], n, omega / (2 * pi), family_level());
+    const mc::TestReport sc = mc::binomial_test(scene_hits[1], n, projected / pi, family_level());
+    // Controls: uniform directions at the cosine's rate, and theta uniform at the uniform's.
+    const mc::TestReport swapped = mc::binomial_test(hits(uniform), n, e.cosine_hit, 1e-12);
+    std::int64_t theta_hits = 0;
+    for (int i = 0; i < n; ++i) {
+        const double u1 = mc::uniform_double(rng), u2 = mc::uniform_double(rng);
+        theta_hits += disk_incident_radiance(disk, sample_theta_uniform(u1, u2)) > 0.0;
+    }
+    const mc::TestReport theta = mc::binomial_test(theta_hits, n, e.uniform_hit, 1e-12);
+    MESSAGE("disk: ", u, "\n", c, "\nrectangle: Omega = ", omega, ", ", su, "\n", sc, "\nswapped: ", swapped,
+            "\ntheta uniform: ", theta);
+    for (const mc::TestReport& r : {u, c, su, sc}) CHECK_MESSAGE(r.passed(), r);
+    CHECK_MESSAGE(swapped.rejected(), swapped);
+    CHECK_MESSAGE(theta.rejected(), theta);
+    CHECK(rays.shadow == static_cast<std::uint64_t>(2 * n));  // misses cost a ray too
+}
+// ANCHOR_END: tests-hits
+
+// ANCHOR: tests-efficiency
+TEST_CASE("area sampling is hundreds of times more efficient than directions at the disk") {
+    const int n = 200000;
+    std::vector<Measured> s;
+    for (const Method method : {Method::uniform, Method::cosine, Method::area}) {
+        mc::Pcg32 rng(2024, 40 + static_cast<int>(method));
+        s.push_back(measure(disk, method, n, rng));
+        MESSAGE(method_names[s.size() - 1], ": V = ", s.back().moments.variance, " +- ",
+                s.back().moments.variance_standard_error(), ", rays per sample ", s.back().rays_per_sample,
+                ", efficiency ", s.back().efficiency(), " +- ", s.back().efficiency_se());
+    }
+    // Each ordering by its z: the difference over its standard error.
+    const double z = mc::normal_two_sided_critical(family_level());
+    for (int k = 0; k < 2; ++k) {
+        const double gap = s[k + 1].efficiency() - s[k].efficiency();
+        const double se = std::hypot(s[k + 1].efficiency_se(), s[k].efficiency_se());
+        MESSAGE(method_names[k + 1], " over ", method_names[k], ": ratio ",
+                s[k + 1].efficiency() / s[k].efficiency(), ", gap ", gap / se, " standard errors, z = ", z);
+        CHECK(gap / se >= z);
+    }
+    MESSAGE("area sampling over uniform directions: ratio ", s[2].efficiency() / s[0].efficiency());
+}
+// ANCHOR_END: tests-efficiency
+
+// ANCHOR: tests-scene
+TEST_CASE("in the shadow scene's penumbra the three estimators agree with the exact irradiance") {
+    const double exact = mc::shadowed_irradiance(scene, penumbra_point);
+    CHECK((exact > 0.0 && exact < mc::unoccluded_irradiance(scene, penumbra_point, up)));
+    const mc::IrradianceEstimator estimators[] = {directional_estimator(mc::Directions::uniform),
+                                                  directional_estimator(mc::Directions::cosine),
+                                                  mc::estimate_irradiance};
+    const int n = 200000;
+    for (int k = 0; k < 3; ++k) {
+        mc::Pcg32 rng(2024, 50 + k);
+        mc::RayCount rays;
+        std::vector<double> ys(n);
+        for (double& y : ys) y = estimators[k](scene, penumbra_point, up, 1, rng, rays);
+        const mc::SampleMoments y = mc::sample_moments(ys);
+        const mc::TestReport r = mc::z_test("mean", y.mean, exact, y.standard_error(), family_level());
+        MESSAGE(method_names[k], ": ", r, "; V = ", y.variance, " +- ", y.variance_standard_error());
+        CHECK_MESSAGE(r.passed(), r);
+        CHECK(rays.shadow == static_cast<std::uint64_t>(n));
+    }
+}
+
+TEST_CASE("the three renders trace the same rays and are the same on 1 and 2 threads") {
+    const mc::IrradianceEstimator estimators[] = {directional_estimator(mc::Directions::uniform),
+                                                  directional_estimator(mc::Directions::cosine),
+                                                  mc::estimate_irradiance};
+    std::uint64_t shadow_rays[3];
+    for (int k = 0; k < 3; ++k) {
+        mc::RenderSettings s{.width = 100,
+                             .height = 75,
+                             .eye_rays = 4,
+                             .shadow_rays = light_samples,
+                             .seed = 11,
+                             .shadow_seed = 12,
+                             .exposure = mc::shadow_scene_exposure(scene),
+                             .threads = 1,
+                             .region = std::nullopt,
+                             .estimator = estimators[k]};
+        const mc::Rendering one = mc::render(scene, camera, s);
+        s.threads = 2;
+        const mc::Rendering two = mc::render(scene, camera, s);
+        CHECK(one.image.pixels == two.image.pixels);
+        CHECK(one.irradiance == two.irradiance);
+        CHECK(one.rays.eye == 100 * 75 * 4);
+        shadow_rays[k] = one.rays.shadow;
+    }
+    MESSAGE("shadow rays: ", shadow_rays[0], ", ", shadow_rays[1], ", ", shadow_rays[2]);
+    CHECK(shadow_rays[0] == shadow_rays[2]);
+    CHECK(shadow_rays[1] == shadow_rays[2]);
+    CHECK(shadow_rays[2] % light_samples == 0);
+}
+// ANCHOR_END: tests-scene
+
+// ANCHOR: exercise-cone
+// Exercise 9.1: one sample of E below the disk from a direction uniform over
+// the cone of directions that reach it, p(w) = 1 / (2 pi (1 - cos a)), one ray.
+double cone_sample(const DiskLight& d, mc::Pcg32& rng, mc::RayCount& rays) {
+#if MCBOOK_EXERCISES
+    (void)d, (void)rng, (void)rays;
+    return 0.0;  // your code here
+#else
+    const double c = d.cos_a();
+    const double z = 1.0 - mc::uniform_double(rng) * (1.0 - c);  // Archimedes: z uniform on (c, 1]
+    const double phi = 2.0 * pi * mc::uniform_double(rng), r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    const dvec3 w(r * std::cos(phi), r * std::sin(phi), z);
+    ++rays.shadow;
+    return disk_incident_radiance(d, w) * z * (2.0 * pi * (1.0 - c));
+#endif
+}
+// ANCHOR_END: exercise-cone
+
+TEST_SUITE("exercise") {
+    TEST_CASE("exercise 9.1 cone sampling is unbiased with variance pi^2 L^2 (1 - cos a)^4 / 3") {
+        const double alpha = mc::sidak_alpha(mc::family_alpha, 2), c = disk.cos_a();
+        const double variance = pi * pi * std::pow(1.0 - c, 4) / 3.0;
+        const int n = 200000;
+        mc::Pcg32 rng(2024, 60);
+        mc::RayCount rays;
+        std::vector<double> ys(n);
+        int hits = 0;
+        for (double& y : ys) hits += (y = cone_sample(disk, rng, rays)) > 0.0;
+        const mc::SampleMoments y = mc::sample_moments(ys);
+        const mc::TestReport mean = mc::z_test("mean", y.mean, pi / 5, y.standard_error(), alpha);
+        const mc::TestReport v =
+            mc::z_test("variance", y.variance, variance, y.variance_standard_error(), alpha);
+        MESSAGE(mean, "\n", v, "\nagainst area sampling's ", disk_exact(disk).area);
+        CHECK(hits == n);  // every direction reaches the light
+        CHECK(rays.shadow == static_cast<std::uint64_t>(n));
+        CHECK_MESSAGE(mean.passed(), mean);
+        CHECK_MESSAGE(v.passed(), v);
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The figure: one floor point's directions, and the three renders.
+
+// (a) The hemisphere above the circled point, flattened onto the unit disk as
+// in chapter 0 (w -> (w.x, w.y)): 64 uniform and 64 cosine-weighted
+// directions; those that reach the light are drawn large, in vermillion.
+void draw_directions(mc::Canvas& canvas, mc::ChapterRun& run, mc::CsvWriter& csv) {
+    const mc::Box frame{10, 50, 445, 440};
+    const mc::Box area = mc::Plot(canvas, frame, {-1.1, 1.1, "x"}, {-1.1, 1.1, "y"}).plot_area();
+    const double sx = 1.1 * std::max(1.0, area.width() / area.height()),  // equal scales on both axes
+        sy = 1.1 * std::max(1.0, area.height() / area.width());
+    const std::vector<double> ticks{-1.0, -0.5, 0.0, 0.5, 1.0};
+    mc::Plot plot(canvas, frame, {-sx, sx, "x = sin θ cos φ", false, ticks},
+                  {-sy, sy, "y = sin θ sin φ", false, ticks}, "(a) directions at the circled point");
+    // The integrand on the disk: where the light is seen, and the blocker.
+    const int size = 300;
+    mc::Image picture(size, size, mc::palette::white);
+    glm::dvec2 centre[2] = {{0, 0}, {0, 0}};  // where to put the labels
+    double left[2] = {1, 1};
+    int pixels[2] = {0, 0};
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            const glm::dvec2 p(-1.0 + 2.0 * (i + 0.5) / size, 1.0 - 2.0 * (j + 0.5) / size);
+            if (glm::dot(p, p) >= 1.0) continue;
+            const dvec3 w(p.x, p.y, std::sqrt(1.0 - glm::dot(p, p)));
+            const int k = mc::incident_radiance(scene, penumbra_point, w) > 0.0               ? 0
+                          : mc::intersect({penumbra_point, w}, scene.blocker, 1e-9, INFINITY) ? 1
+                                                                                              : 2;
+            const mc::Color colors[] = {mc::palette::yellow,
+                                        mc::palette::sky * 0.5f + mc::palette::white * 0.5f,
+                                        mc::palette::light_grey * 0.6f + mc::palette::white * 0.4f};
+            picture.at(i, j) = colors[k];
+            if (k < 2) centre[k] += p, left[k] = std::min(left[k], p.x), ++pixels[k];
+        }
+    plot.image(picture, -1.0, -1.0, 1.0, 1.0);
+    for (const double sign : {1.0, -1.0})
+        plot.function([&](double x) { return sign * std::sqrt(std::max(0.0, 1.0 - x * x)); },
+                      {.color = mc::palette::black, .width = 1.5}, -1.0, 1.0);
+    const char* const names[] = {"light", "blocker"};
+    for (int k = 0; k < 2; ++k)
+        plot.text(k == 0 ? left[k] - 0.03 : centre[k].x / pixels[k], centre[k].y / pixels[k] - 0.04, names[k],
+                  15, mc::palette::black, k == 0 ? mc::Align::right : mc::Align::center);
+    mc::Pcg32 rng = run.rng(1);
+    for (const mc::Directions d : {mc::Directions::uniform, mc::Directions::cosine}) {
+        const bool uniform = d == mc::Directions::uniform;
+        std::vector<double> miss_x, miss_y, hit_x, hit_y;
+        for (int i = 0; i < 64; ++i) {
+            const double u1 = mc::uniform_double(rng), u2 = mc::uniform_double(rng);
+            const dvec3 w =
+                uniform ? mc::sample_hemisphere_uniform(u1, u2) : mc::sample_hemisphere_cosine(u1, u2);
+            const bool hit = mc::incident_radiance(scene, penumbra_point, w) > 0.0;
+            (hit ? hit_x : miss_x).push_back(w.x);
+            (hit ? hit_y : miss_y).push_back(w.y);
+            csv.row(uniform ? "uniform" : "cosine", w.x, w.y, w.z, hit ? 1 : 0);
+        }
+        const mc::Color color = uniform ? mc::palette::grey : mc::palette::blue;
+        plot.points(miss_x, miss_y, {.color = color, .width = 3.0});
+        plot.points(hit_x, hit_y, {.color = mc::palette::vermillion, .width = 6.5});
+        plot.points(hit_x, hit_y, {.color = color, .width = 2.5});
+        // The legend, below the panel.
+        const double y = frame.y1 + (uniform ? 20 : 42);
+        canvas.disk(frame.x0 + 60, y - 5, 4.0, color);
+        canvas.text(frame.x0 + 72, y,
+                    std::string(uniform ? "uniform: " : "cosine-weighted: ") + std::to_string(hit_x.size()) +
+                        " of 64 reach the light (large, vermillion)",
+                    15);
+    }
+    plot.finish();
+}
+
+void draw(mc::ChapterRun& run) {
+    mc::Canvas canvas(1500, 495);
+    canvas.text(20, 34,
+                "Sampling directions wastes samples: equal sample counts, 4 eye rays × 16 samples each", 22);
+    mc::CsvWriter directions("method,x,y,z,hit");
+    draw_directions(canvas, run, directions);
+
+    // (b)-(d) The renders, and under each its method's numbers at the disk.
+    const std::uint64_t seed = run.rng(2).next_u32(), shadow_seed = run.rng(3).next_u32();
+    const mc::IrradianceEstimator estimators[] = {directional_estimator(mc::Directions::uniform),
+                                                  directional_estimator(mc::Directions::cosine),
+                                                  mc::estimate_irradiance};
+    const char* const titles[] = {"(b) uniform directions", "(c) cosine-weighted directions",
+                                  "(d) area sampling of the light"};
+    const DiskExact e = disk_exact(disk);
+    const double exact_variance[] = {e.uniform, e.cosine, e.area};
+    const double exact_hit[] = {e.uniform_hit, e.cosine_hit, 1.0};
+    mc::CsvWriter numbers(
+        "method,samples,rays_per_sample,mean,exact_mean,variance,variance_se,exact_variance,"
+        "efficiency,efficiency_se,exact_efficiency,hit_fraction,exact_hit_fraction");
+    const glm::dvec2 film = camera.film_point(penumbra_point);
+    for (int k = 0; k < 3; ++k) {
+        const mc::RenderSettings s{.width = width,
+                                   .height = height,
+                                   .eye_rays = 4,
+                                   .shadow_rays = light_samples,
+                                   .seed = seed,
+                                   .shadow_seed = shadow_seed,
+                                   .exposure = mc::shadow_scene_exposure(scene),
+                                   .threads = run.threads(),
+                                   .region = std::nullopt,
+                                   .estimator = estimators[k]};
+        const mc::Rendering r = mc::render(scene, camera, s);
+        const double x0 = 460 + 345 * k, y0 = 62, mid = x0 + width / 2.0;
+        canvas.blit(r.image, static_cast<int>(x0), static_cast<int>(y0));
+        canvas.circle(x0 + film.x * width, y0 + film.y * height, 6.0, mc::palette::vermillion, 2.0);
+        canvas.text(mid, y0 + height + 28, titles[k], 18, mc::palette::black, mc::Align::center);
+        canvas.text(
+            mid, y0 + height + 50,
+            mc::with_commas(r.rays.eye) + " eye rays, " + mc::with_commas(r.rays.shadow) + " shadow rays", 15,
+            mc::palette::grey, mc::Align::center);
+
+        const int n = 200000;
+        mc::Pcg32 rng = run.rng(10 + k);
+        const Measured m = measure(disk, static_cast<Method>(k), n, rng);
+        numbers.row(method_names[k], n, m.rays_per_sample, m.moments.mean, e.irradiance, m.moments.variance,
+                    m.moments.variance_standard_error(), exact_variance[k], m.efficiency(), m.efficiency_se(),
+                    1.0 / exact_variance[k], m.hit_fraction, exact_hit[k]);
+        // A value and its standard error, to the standard error's second digit.
+        const auto with_se = [](double v, double se) {
+            const int digits = std::max(0, 1 - static_cast<int>(std::floor(std::log10(se))));
+            char text[64];
+            std::snprintf(text, sizeof text, "%.*f ± %.*f", digits, v, digits, se);
+            return std::string(text);
+        };
+        char lines[3][96];
+        std::snprintf(lines[0], sizeof lines[0], "reaches the light: %.3f (exact %.3f)", m.hit_fraction,
+                      exact_hit[k]);
+        std::snprintf(lines[1], sizeof lines[1], "V[Y] = %s (exact %.4g)",
+                      with_se(m.moments.variance, m.moments.variance_standard_error()).c_str(),
+                      exact_variance[k]);
+        std::snprintf(lines[2], sizeof lines[2], "efficiency 1/(V × rays) = %s",
+                      with_se(m.efficiency(), m.efficiency_se()).c_str());
+        for (int i = 0; i < 3; ++i)
+            canvas.text(mid, y0 + height + 112 + 21 * i, lines[i], 15, mc::palette::black, mc::Align::center);
+    }
+    canvas.text(
+        965, 62 + height + 86,
+        "One sample of each at the point below a disk light (r = 0.5, h = 1, L = 1), from 200,000 samples:",
+        15, mc::palette::black, mc::Align::center);
+    run.save_png(canvas.image(), "ch09_sampling_directions.png");
+    if (run.wants_data()) {
+        run.save_csv(directions, "ch09_directions.csv");
+        run.save_csv(numbers, "ch09_efficiency.csv");
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    return mc::run_chapter(argc, argv, {"ch09", "Sampling directions wastes samples", draw});
+}
