@@ -1,0 +1,625 @@
+// Chapter 12: importance sampling.
+// The integral of x^2 over [0,1) under five densities, from the uniform one to
+// the one that makes every sample exact and one whose variance is infinite;
+// then the irradiance under a constant sky, by uniform and by cosine-weighted
+// directions, at a point and in a render of the shadow scene.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "chapter.h"
+#include "goodness_of_fit.h"
+#include "plot.h"
+#include "render.h"
+#include "sampling.h"
+#include "scene.h"
+#include "stats.h"
+
+namespace {
+
+using mc::dvec3;
+constexpr double pi = std::numbers::pi;
+
+// ANCHOR: densities
+// Two densities on [0,1) written here; the power family (k+1) x^k is in common/.
+// The bad density p(x) = 3/2 - x falls where x^2 rises. Its CDF is
+// P(x) = 3x/2 - x^2/2, and the root of x^2 - 3x + 2u = 0 in [0,1) is
+// x = (3 - sqrt(9 - 8u)) / 2, written as 4u / (3 + sqrt(9 - 8u)) to avoid
+// cancelling two nearly equal numbers when u is small.
+double bad_pdf(double x) { return x >= 0.0 && x < 1.0 ? 1.5 - x : 0.0; }
+double sample_bad(double u) { return 4.0 * u / (3.0 + std::sqrt(9.0 - 8.0 * u)); }
+double invert_bad(double x) { return std::clamp(1.5 * x - 0.5 * x * x, 0.0, 1.0); }
+
+// The falling density p(x) = 2(1 - x), 0 at x = 1 where x^2 is largest.
+// CDF 1 - (1 - x)^2, so x = 1 - sqrt(1 - u).
+double falling_pdf(double x) { return x >= 0.0 && x < 1.0 ? 2.0 * (1.0 - x) : 0.0; }
+double sample_falling(double u) { return 1.0 - std::sqrt(1.0 - u); }
+double invert_falling(double x) { return std::clamp(1.0 - (1.0 - x) * (1.0 - x), 0.0, 1.0); }
+// ANCHOR_END: densities
+
+// A mistaken inversion for the negative control: 1 - sample_bad(u), as if the
+// density were symmetric. It samples the mirror image 1/2 + x.
+double sample_bad_mirrored(double u) { return 1.0 - sample_bad(u); }
+
+// ANCHOR: x-squared-estimators
+// The integral of f(x) = x^2 over [0,1) is 1/3. One sample is Y = f(x)/p(x),
+// and V[Y] = integral f^2/p - 1/9. For p = (k+1) x^k that is
+// 1/((k+1)(5-k)) - 1/9 while k < 5; for 3/2 - x it is (81/16) ln 3 - 21/4 - 1/9.
+double f(double x) { return x * x; }
+
+struct Density {
+    std::string name;
+    std::function<double(double)> sample, pdf, cdf;
+    double variance;  // of one sample; infinity where the integral of f^2/p diverges
+};
+
+std::vector<Density> densities() {
+    const auto power = [](int k) {
+        const char* names[] = {"1", "2x", "3x²"};
+        return Density{names[k], [k](double u) { return mc::sample_power(k, u); },
+                       [k](double x) { return mc::power_pdf(k, x); },
+                       [k](double x) { return mc::invert_power(k, std::clamp(x, 0.0, 1.0)); },
+                       1.0 / ((k + 1) * (5 - k)) - 1.0 / 9.0};
+    };
+    return {
+        power(0),
+        power(1),
+        power(2),
+        {"3/2 − x", sample_bad, bad_pdf, invert_bad, 81.0 / 16.0 * std::log(3.0) - 21.0 / 4.0 - 1.0 / 9.0},
+        {"2(1 − x)", sample_falling, falling_pdf, invert_falling, std::numeric_limits<double>::infinity()}};
+}
+
+// One sample of the estimator. A sample where p = 0 (x = 0 under 2x or 3x^2,
+// probability 2^-53) adds 0, as in chapter 6.
+double x_squared_sample(const Density& d, mc::Pcg32& rng) {
+    const double x = d.sample(mc::uniform_double(rng)), p = d.pdf(x);
+    return p > 0.0 ? f(x) / p : 0.0;
+}
+// ANCHOR_END: x-squared-estimators
+
+std::vector<double> x_squared_samples(const Density& d, int n, mc::Pcg32& rng) {
+    std::vector<double> ys(n);
+    for (double& y : ys) y = x_squared_sample(d, rng);
+    return ys;
+}
+
+// The integral of g over [lo, hi) by the midpoint rule on n cells (n is a
+// run-time argument, so the compiler does not unroll it).
+double midpoint(const std::function<double(double)>& g, double lo, double hi, int n) {
+    const double h = (hi - lo) / n;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) sum += g(lo + (i + 0.5) * h);
+    return sum * h;
+}
+
+// ANCHOR: falling-second-moment
+// E[Y^2] under p = 2(1 - x), cut off at x = 1 - eps: the integral of
+// x^4 / (2(1 - x)) over [0, 1 - eps), with x^4/(1 - x) = 1/(1 - x) - (1 + x + x^2 + x^3):
+// (1/2)(ln(1/eps) - c - c^2/2 - c^3/3 - c^4/4) with c = 1 - eps. It grows
+// without bound, by (ln 10)/2 for each decade of eps.
+double falling_second_moment(double eps) {
+    const double c = 1.0 - eps;
+    return 0.5 * (-std::log(eps) - c - c * c / 2 - c * c * c / 3 - c * c * c * c / 4);
+}
+// The probability that one sample exceeds y: Y > y exactly when x > x_y, the
+// root of x^2 = 2y(1 - x), and P(X > x_y) = (1 - x_y)^2, about 1/(4 y^2).
+double falling_tail(double y) {
+    const double x_y = 2.0 * y / (y + std::sqrt(y * y + 2.0 * y));  // = -y + sqrt(y^2 + 2y)
+    return (1.0 - x_y) * (1.0 - x_y);
+}
+// ANCHOR_END: falling-second-moment
+
+// ANCHOR: sky-estimator
+// The shadow scene under a constant sky of radiance L_sky: a direction brings
+// L_sky unless it meets the floor or the blocker first. The light has the
+// sky's radiance, so a direction that meets it brings L_sky too. Each
+// direction is one ray, counted as a shadow ray.
+constexpr double sky_radiance = 1.0;
+
+double sky_sample(const mc::Scene& scene, const dvec3& x, const mc::Frame& frame, mc::Directions d,
+                  mc::Pcg32& rng, mc::RayCount& rays) {
+    const auto radiance = [&](const dvec3& w) {
+        ++rays.shadow;
+        const mc::Surface s = mc::first_hit(scene, {x, w}).surface;
+        return s == mc::Surface::floor || s == mc::Surface::blocker ? 0.0 : sky_radiance;
+    };
+    return mc::hemisphere_sample(radiance, frame, d, rng);
+}
+
+// The renderer's estimator (RenderSettings::estimator): the mean of `samples`.
+template <mc::Directions d>
+double sky_irradiance(const mc::Scene& scene, const dvec3& x, const dvec3& n, int samples, mc::Pcg32& rng,
+                      mc::RayCount& rays) {
+    const mc::Frame frame = mc::frame_about(n);
+    double sum = 0.0;
+    for (int j = 0; j < samples; ++j) sum += sky_sample(scene, x, frame, d, rng, rays);
+    return sum / samples;
+}
+// ANCHOR_END: sky-estimator
+
+// ANCHOR: blocker-fraction
+// At a floor point the blocker hides part of the sky. By Nusselt's analogue
+// the fraction of cosine-weighted directions that meet it is its projected
+// solid angle over pi: Lambert's formula for the blocker as if it glowed
+// with radiance 1, divided by pi. The exact sky irradiance is pi L_sky (1 - q).
+double blocker_fraction(const mc::Scene& scene, const dvec3& x) {
+    const mc::Rectangle& b = scene.blocker;
+    const std::array<dvec3, 4> v{b.point(0, 0), b.point(1, 0), b.point(1, 1), b.point(0, 1)};
+    return mc::polygon_irradiance(v, x, {0, 0, 1}, 1.0) / pi;
+}
+// ANCHOR_END: blocker-fraction
+
+const mc::Scene scene = mc::shadow_scene();
+const mc::Camera camera = mc::shadow_scene_camera();
+
+// The renders: chapter 0's view, 4 eye rays per pixel and M directions each.
+// The open floor receives about pi L_sky, so the exposure is 1 / (1.15 pi L_sky).
+mc::RenderSettings sky_settings(mc::Directions d, int w, int h, int directions) {
+    mc::RenderSettings s;
+    s.width = w, s.height = h, s.eye_rays = 4, s.shadow_rays = directions;
+    s.seed = 3, s.shadow_seed = 4;
+    s.exposure = 1.0 / (1.15 * pi * sky_radiance);
+    s.estimator = d == mc::Directions::cosine ? sky_irradiance<mc::Directions::cosine>
+                                              : sky_irradiance<mc::Directions::uniform>;
+    return s;
+}
+
+// The chapter's family: 6 KS tests, 6 tests of the x^2 estimators, 4 of 2(1 - x),
+// 2 of the constant sky, 6 of the cap, 4 at floor points, 1 of the render, 5 of exercise 12.1.
+constexpr int family_size = 6 + 6 + 4 + 2 + 6 + 4 + 1 + 5;
+double family_level() { return mc::sidak_alpha(mc::family_alpha, family_size); }
+
+// The distance of y from fl(1/3) or fl(pi), in units in the last place.
+double ulps(double y, double target) { return std::abs(y - target) / (std::nextafter(target, 4.0) - target); }
+
+// ANCHOR: tests-exact
+TEST_CASE("the two densities written here integrate to 1 and their samplers invert their CDFs") {
+    const int cells = 100000;
+    CHECK(std::abs(midpoint(bad_pdf, 0.0, 1.0, cells) - 1.0) <= 1e-4);
+    CHECK(std::abs(midpoint(falling_pdf, 0.0, 1.0, cells) - 1.0) <= 1e-4);
+    for (const auto& pdf : {bad_pdf, falling_pdf}) CHECK((pdf(-1e-9) == 0.0 && pdf(1.0) == 0.0));
+    for (int i = 0; i < 100; ++i) {
+        const double u = (i + 0.5) / 100, x = sample_bad(u), z = sample_falling(u);
+        CHECK(std::abs(invert_bad(x) - u) <= 1e-14);
+        CHECK(std::abs(invert_falling(z) - u) <= 1e-14);
+        // The sampler's density is the slope of its CDF.
+        CHECK(std::abs((invert_bad(x + 1e-6) - invert_bad(x - 1e-6)) / 2e-6 - bad_pdf(x)) <= 1e-8);
+        CHECK(std::abs((invert_falling(z + 1e-6) - invert_falling(z - 1e-6)) / 2e-6 - falling_pdf(z)) <=
+              1e-8);
+    }
+    CHECK(sample_bad(std::nextafter(1.0, 0.0)) < 1.0);
+    CHECK(sample_falling(std::nextafter(1.0, 0.0)) < 1.0);
+}
+
+TEST_CASE("the closed-form variances agree with quadrature") {
+    const int cells = 200000;
+    for (const Density& d : densities()) {
+        if (std::isinf(d.variance)) continue;
+        CAPTURE(d.name);
+        const double mean = midpoint([&](double x) { return d.pdf(x) > 0 ? f(x) : 0.0; }, 0, 1, cells);
+        const double second =
+            midpoint([&](double x) { return d.pdf(x) > 0 ? f(x) * f(x) / d.pdf(x) : 0.0; }, 0, 1, cells);
+        CHECK(std::abs(mean - 1.0 / 3.0) <= 1e-9);
+        CHECK_MESSAGE(std::abs(second - mean * mean - d.variance) <= 1e-9, "V = ", d.variance);
+    }
+    // 2(1 - x): substitute s = ln(1/(1 - x)), and E[Y^2] up to 1 - eps is the
+    // integral of (1 - e^-s)^4 / 2 over [0, ln(1/eps)): an integrand that tends to 1/2.
+    for (int decade = 1; decade <= 8; ++decade) {
+        const double eps = std::pow(10.0, -decade);
+        const double q =
+            midpoint([](double s) { return std::pow(-std::expm1(-s), 4) / 2; }, 0, -std::log(eps), cells);
+        CHECK(std::abs(q - falling_second_moment(eps)) <= 1e-9);
+    }
+    const double step = falling_second_moment(1e-9) - falling_second_moment(1e-8);
+    MESSAGE("E[Y^2] up to 1 - 1e-8: ", falling_second_moment(1e-8), "; growth per decade ", step);
+    CHECK(std::abs(step - std::log(10.0) / 2) <= 1e-7);
+}
+// ANCHOR_END: tests-exact
+
+// ANCHOR: tests-samplers
+TEST_CASE("the samplers follow their CDFs and a mirrored inversion does not") {
+    const int n = 100000;
+    const std::vector<Density> all = densities();
+    for (int k = 1; k < 5; ++k) {  // the uniform one is the generator itself (chapter 1)
+        mc::Pcg32 rng(2024, 10 + k);
+        std::vector<double> xs(n);
+        for (double& x : xs) x = all[k].sample(mc::uniform_double(rng));
+        const mc::TestReport r = mc::kolmogorov_smirnov_test(xs, all[k].cdf, family_level());
+        MESSAGE(all[k].name, ": ", r);
+        CHECK_MESSAGE(r.passed(), r);
+    }
+    mc::Pcg32 rng(2024, 15);
+    std::vector<double> xs(n);
+    for (double& x : xs) x = sample_bad_mirrored(mc::uniform_double(rng));
+    const mc::TestReport control = mc::kolmogorov_smirnov_test(xs, invert_bad, 1e-12);
+    MESSAGE("mirrored: ", control);
+    CHECK_MESSAGE(control.rejected(), control);
+}
+// ANCHOR_END: tests-samplers
+
+// ANCHOR: tests-variances
+TEST_CASE("each single-sample variance is the closed form and under 3x^2 every sample is one third") {
+    const int n = 200000;
+    const std::vector<Density> all = densities();
+    for (const int k : {0, 1, 3}) {
+        mc::Pcg32 rng(2024, 20 + k);
+        const mc::SampleMoments m = mc::sample_moments(x_squared_samples(all[k], n, rng));
+        const mc::TestReport mean = mc::z_test("mean", m.mean, 1.0 / 3.0, m.standard_error(), family_level());
+        const mc::TestReport v =
+            mc::z_test("variance", m.variance, all[k].variance, m.variance_standard_error(), family_level());
+        MESSAGE("p = ", all[k].name, ": ", mean, "\n", v);
+        CHECK_MESSAGE(mean.passed(), mean);
+        CHECK_MESSAGE(v.passed(), v);
+    }
+    // p = 3x^2: f/p = x^2 / (3 x^2). Four roundings (x*x, pow, 3 pow, the
+    // division) and fl(1/3) itself put it within 4 ulps of fl(1/3).
+    mc::Pcg32 rng(2024, 22);
+    double worst = 0.0;
+    for (const double y : x_squared_samples(all[2], n, rng)) worst = std::max(worst, ulps(y, 1.0 / 3.0));
+    MESSAGE("3x^2: the farthest of ", n, " samples from 1/3 is ", worst, " ulps");
+    CHECK(worst <= 4.0);
+    // Control: 2x samples weighted as if uniform, f(x) instead of f(x)/p(x): E = 1/2.
+    mc::Pcg32 rng_wrong(2024, 24);
+    std::vector<double> wrong(n);
+    for (double& y : wrong) y = f(mc::sample_power(1, mc::uniform_double(rng_wrong)));
+    const mc::SampleMoments w = mc::sample_moments(wrong);
+    const mc::TestReport control = mc::z_test("mean", w.mean, 1.0 / 3.0, w.standard_error(), 1e-12);
+    MESSAGE("2x without 1/p: ", control);
+    CHECK_MESSAGE(control.rejected(), control);
+}
+// ANCHOR_END: tests-variances
+
+// ANCHOR: tests-infinite
+TEST_CASE("under 2(1 - x) the estimate is unbiased but its variance is infinite") {
+    const int n = 1000000;
+    mc::Pcg32 rng(2024, 30);
+    const std::vector<double> ys = x_squared_samples(densities()[4], n, rng);
+    // The mean: the z statistic with the sample's own standard deviation stays
+    // asymptotically normal here (Gine, Gotze and Mason 1997).
+    const mc::SampleMoments m = mc::sample_moments(ys);
+    const mc::TestReport mean = mc::z_test("mean", m.mean, 1.0 / 3.0, m.standard_error(), family_level());
+    MESSAGE(mean);
+    CHECK_MESSAGE(mean.passed(), mean);
+    // The tail: P(Y > y) = (1 - x_y)^2, about 1/(4 y^2), so E[Y^2] = integral
+    // of 2y P(Y > y) dy diverges like (1/2) ln y.
+    for (const double y : {10.0, 30.0, 100.0}) {
+        const auto above = std::count_if(ys.begin(), ys.end(), [y](double v) { return v > y; });
+        const mc::TestReport tail = mc::binomial_test(above, n, falling_tail(y), family_level());
+        MESSAGE("Y > ", y, ": ", above, " samples, y^2 P = ", y * y * falling_tail(y), "; ", tail);
+        CHECK_MESSAGE(tail.passed(), tail);
+    }
+    // The largest sample is of order sqrt(N), not bounded: P(max < sqrt(N)/12)
+    // = (1 - P(Y > sqrt(N)/12))^N, below e^-35. Its share of the sum falls like
+    // 1/sqrt(N), not 1/N.
+    const double largest = *std::max_element(ys.begin(), ys.end());
+    MESSAGE("largest sample ", largest, ", share of the sum ", largest / (m.mean * n),
+            "; P(max < sqrt(N)/12) = ", std::pow(1.0 - falling_tail(std::sqrt(n) / 12.0), n));
+    CHECK(std::pow(1.0 - falling_tail(std::sqrt(n) / 12.0), n) < 1e-15);
+    CHECK(largest >= std::sqrt(n) / 12.0);
+}
+// ANCHOR_END: tests-infinite
+
+// ANCHOR: tests-hemisphere
+TEST_CASE("under a constant sky uniform directions have variance pi^2 L^2 over 3 and cosine ones none") {
+    const int n = 200000;
+    const double L = 2.5;
+    const mc::Frame frame = mc::frame_about(glm::normalize(dvec3(0.3, -0.5, 0.8)));
+    const auto sky = [&](const dvec3&) { return L; };
+    // The directions: cos(theta) is uniform for uniform directions, and its square for cosine ones.
+    mc::Pcg32 rng_z(2024, 40);
+    std::vector<double> zu(n), zc(n);
+    for (double& z : zu)
+        z = mc::sample_hemisphere_uniform(mc::uniform_double(rng_z), mc::uniform_double(rng_z)).z;
+    for (double& z : zc)
+        z = mc::sample_hemisphere_cosine(mc::uniform_double(rng_z), mc::uniform_double(rng_z)).z;
+    const auto square = [](double z) { return z * z; };
+    const mc::TestReport ru = mc::kolmogorov_smirnov_test(
+        zu, [](double z) { return z; }, family_level());
+    const mc::TestReport rc = mc::kolmogorov_smirnov_test(zc, square, family_level());
+    const mc::TestReport swapped = mc::kolmogorov_smirnov_test(zu, square, 1e-12);
+    MESSAGE("uniform cos: ", ru, "\ncosine cos: ", rc, "\nuniform against cos^2: ", swapped);
+    CHECK_MESSAGE(ru.passed(), ru);
+    CHECK_MESSAGE(rc.passed(), rc);
+    CHECK_MESSAGE(swapped.rejected(), swapped);
+    mc::Pcg32 rng(2024, 41);
+    std::vector<double> ys(n);
+    for (double& y : ys) y = mc::hemisphere_sample(sky, frame, mc::Directions::uniform, rng);
+    const mc::SampleMoments m = mc::sample_moments(ys);
+    const mc::TestReport mean = mc::z_test("mean", m.mean, pi * L, m.standard_error(), family_level());
+    const mc::TestReport v =
+        mc::z_test("variance", m.variance, pi * pi * L * L / 3, m.variance_standard_error(), family_level());
+    MESSAGE(mean, "\n", v);
+    CHECK_MESSAGE(mean.passed(), mean);
+    CHECK_MESSAGE(v.passed(), v);
+    // Cosine-weighted: L z / (z fl(1/pi)). Four roundings (z/pi, 1/pi, L z,
+    // the division) and fl(pi L) itself: within 4 ulps of fl(pi L).
+    double worst = 0.0;
+    for (int i = 0; i < n; ++i)
+        worst = std::max(worst, ulps(mc::hemisphere_sample(sky, frame, mc::Directions::cosine, rng), pi * L));
+    MESSAGE("cosine-weighted: the farthest of ", n, " samples from pi L is ", worst, " ulps");
+    CHECK(worst <= 4.0);
+}
+
+TEST_CASE("for a bright cap cosine weighting is not zero-variance") {
+    // L inside the cone of half-angle a about the normal, 0 outside: E = pi L sin^2 a.
+    const int n = 200000;
+    const double L = 1.0, a = pi / 3, s2 = std::sin(a) * std::sin(a), c = std::cos(a);
+    const mc::Frame frame = mc::frame_about({0, 0, 1});
+    const auto cap = [&](const dvec3& w) { return w.z > c ? L : 0.0; };
+    const double exact = pi * L * s2;
+    // Uniform over the cone alone: z uniform on [cos a, 1), p = 1 / (2 pi (1 - cos a)).
+    const auto cone_sample = [&](mc::Pcg32& r) {
+        const double z = 1.0 - mc::uniform_double(r) * (1.0 - c);
+        mc::uniform_double(r);  // the azimuth, which the integrand ignores
+        return L * z * 2 * pi * (1.0 - c);
+    };
+    const double variances[] = {4 * pi * pi * L * L * (1 - c * c * c) / 3 - pi * pi * L * L * s2 * s2,
+                                pi * pi * L * L * s2 * c * c, pi * pi * L * L * std::pow(1 - c, 4) / 3};
+    const std::string names[] = {"uniform", "cosine", "uniform over the cone"};
+    for (int k = 0; k < 3; ++k) {
+        mc::Pcg32 rng(2024, 50 + k);
+        std::vector<double> ys(n);
+        for (double& y : ys)
+            y = k == 2 ? cone_sample(rng) : mc::hemisphere_sample(cap, frame, mc::Directions(k), rng);
+        const mc::SampleMoments m = mc::sample_moments(ys);
+        const mc::TestReport mean = mc::z_test("mean", m.mean, exact, m.standard_error(), family_level());
+        const mc::TestReport v =
+            mc::z_test("variance", m.variance, variances[k], m.variance_standard_error(), family_level());
+        MESSAGE(names[k], ": ", mean, "\n", v);
+        CHECK_MESSAGE(mean.passed(), mean);
+        CHECK_MESSAGE(v.passed(), v);
+    }
+}
+// ANCHOR_END: tests-hemisphere
+
+// ANCHOR: tests-sky
+TEST_CASE("at floor points only the blocker makes noise under cosine weighting") {
+    const int n = 100000;
+    const dvec3 up(0, 0, 1);
+    const dvec3 points[] = {{0.3, 0.0, 0.0}, {-3.0, 2.5, 0.0}};  // below the blocker, and far from it
+    mc::Pcg32 rng(2024, 60);
+    for (const dvec3& x : points) {
+        CAPTURE(x.x);
+        const double q = blocker_fraction(scene, x), exact = pi * sky_radiance * (1 - q);
+        mc::RayCount rays;
+        std::int64_t blocked = 0, other = 0;
+        std::vector<double> uniform(n);
+        for (int i = 0; i < n; ++i) {
+            const double y = sky_sample(scene, x, mc::frame_about(up), mc::Directions::cosine, rng, rays);
+            blocked += y == 0.0;
+            other += y != 0.0 && ulps(y, pi * sky_radiance) > 4.0;
+            uniform[i] = sky_sample(scene, x, mc::frame_about(up), mc::Directions::uniform, rng, rays);
+        }
+        CHECK(other == 0);  // every cosine sample is 0 or pi L_sky
+        CHECK(rays.shadow == 2u * n);
+        const mc::TestReport fraction = mc::binomial_test(blocked, n, q, family_level());
+        const mc::SampleMoments m = mc::sample_moments(uniform);
+        const mc::TestReport mean = mc::z_test("mean", m.mean, exact, m.standard_error(), family_level());
+        MESSAGE("q = ", q, ", E = ", exact, ", cosine V = pi^2 q (1 - q) = ", pi * pi * q * (1 - q),
+                ", uniform V measured ", m.variance, "\n", fraction, "\n", mean);
+        CHECK_MESSAGE(fraction.passed(), fraction);
+        CHECK_MESSAGE(mean.passed(), mean);
+    }
+}
+
+TEST_CASE(
+    "in the sky render cosine weighting is exact on the blocker's top and counts blocked rays elsewhere") {
+    const int w = 120, h = 90, m = 4;
+    const mc::Rendering uniform = mc::render(scene, camera, sky_settings(mc::Directions::uniform, w, h, m));
+    const mc::Rendering cosine = mc::render(scene, camera, sky_settings(mc::Directions::cosine, w, h, m));
+    // Replay each pixel's eye rays: which meet the floor or the blocker, and
+    // which pixels see only the blocker's top, where the whole sky is open.
+    const mc::RenderSettings s = sky_settings(mc::Directions::cosine, w, h, m);
+    std::uint64_t lit = 0;
+    std::vector<double> top_uniform;
+    int not_exact = 0, not_counts = 0;
+    for (int py = 0; py < h; ++py)
+        for (int px = 0; px < w; ++px) {
+            mc::Pcg32 eye(s.seed, 2 * static_cast<std::uint64_t>(py * w + px));
+            int on_top = 0;
+            for (int i = 0; i < s.eye_rays; ++i) {
+                const double u = (px + mc::uniform_double(eye)) / w, v = (py + mc::uniform_double(eye)) / h;
+                const mc::Hit hit = mc::first_hit(scene, camera.ray(u, v));
+                lit += hit.surface == mc::Surface::floor || hit.surface == mc::Surface::blocker;
+                on_top += hit.surface == mc::Surface::blocker && hit.normal.z > 0.0;
+            }
+            const double e = cosine.irradiance_at(px, py);
+            if (on_top == s.eye_rays) {
+                not_exact += std::abs(e - pi * sky_radiance) > 1e-14;
+                top_uniform.push_back(uniform.irradiance_at(px, py));
+            }
+            // Every cosine sample is 0 or pi L_sky: a pixel is pi L_sky k / (4M).
+            const double k = e * s.eye_rays * m / (pi * sky_radiance);
+            not_counts += std::abs(k - std::round(k)) > 1e-9;
+        }
+    CHECK(uniform.rays.shadow == m * lit);
+    CHECK(cosine.rays.shadow == m * lit);
+    CHECK(top_uniform.size() >= 100);
+    CHECK(not_exact == 0);
+    CHECK(not_counts == 0);
+    // On the blocker's top a uniform pixel is the mean of 4M samples of variance pi^2 L^2 / 3.
+    const mc::SampleMoments t = mc::sample_moments(top_uniform);
+    const double expected = pi * pi * sky_radiance * sky_radiance / 3 / (s.eye_rays * m);
+    const mc::TestReport r =
+        mc::z_test("variance", t.variance, expected, t.variance_standard_error(), family_level());
+    MESSAGE(top_uniform.size(), " pixels on the blocker's top; ", lit, " eye rays on the floor or blocker\n",
+            r);
+    CHECK_MESSAGE(r.passed(), r);
+}
+// ANCHOR_END: tests-sky
+
+// ANCHOR: exercise-linear
+// Exercise 12.1: the linear densities p_c(x) = 1 + c (2x - 1) on [0,1), for
+// c in [-1, 1], by inverting the CDF P_c(x) = (1 - c) x + c x^2.
+double sample_linear(double c, double u) {
+#if MCBOOK_EXERCISES
+    (void)c, (void)u;
+    return 0.0;  // your code here
+#else
+    // The root of c x^2 + (1 - c) x - u = 0 in [0, 1), in the form that does not cancel.
+    return 2.0 * u / ((1.0 - c) + std::sqrt((1.0 - c) * (1.0 - c) + 4.0 * c * u));
+#endif
+}
+// ANCHOR_END: exercise-linear
+
+TEST_SUITE("exercise") {
+    TEST_CASE("exercise 12.1 the linear densities by inversion") {
+        const int n = 100000;
+        const double cs[] = {-1.0, -0.5, 0.5, 1.0};
+        for (int j = 0; j < 4; ++j) {
+            const double c = cs[j];
+            mc::Pcg32 rng(2024,
+                          72 + j);  // a stream each: by inversion, one stream gives the same D for every c
+            std::vector<double> xs(n);
+            for (double& x : xs) x = sample_linear(c, mc::uniform_double(rng));
+            const auto cdf = [c](double x) { return std::clamp((1 - c) * x + c * x * x, 0.0, 1.0); };
+            const mc::TestReport r = mc::kolmogorov_smirnov_test(xs, cdf, family_level());
+            MESSAGE("c = ", c, ": ", r);
+            CHECK_MESSAGE(r.passed(), r);
+        }
+        // At c = 1/2 the x^2 estimator's variance is the integral of x^4 / p_c - 1/9.
+        const auto pdf = [](double x) { return 1.0 + 0.5 * (2 * x - 1); };
+        const double exact =
+            midpoint([&](double x) { return std::pow(x, 4) / pdf(x); }, 0, 1, 100000) - 1.0 / 9;
+        mc::Pcg32 rng(2024, 71);
+        std::vector<double> ys(n);
+        for (double& y : ys) {
+            const double x = sample_linear(0.5, mc::uniform_double(rng));
+            y = f(x) / pdf(x);
+        }
+        const mc::SampleMoments m = mc::sample_moments(ys);
+        const mc::TestReport v =
+            mc::z_test("variance", m.variance, exact, m.variance_standard_error(), family_level());
+        MESSAGE("c = 1/2: V = ", exact, "; ", v);
+        CHECK_MESSAGE(v.passed(), v);
+    }
+}
+
+// ---------------------------------------------------------------------------
+// The figure: (a) measured against exact variances, (b) |F_N - 1/3| against N,
+// (c)-(d) the sky renders, uniform and cosine, (e) the running sample variance.
+
+void draw(mc::ChapterRun& run) {
+    const std::vector<Density> all = densities();
+    const mc::Color colors[] = {mc::palette::blue, mc::palette::green, mc::palette::grey, mc::palette::orange,
+                                mc::palette::vermillion};
+    const int n = 1000000;
+    // One run of N samples per density, with the running estimate and sample
+    // variance at 10 points per decade.
+    std::vector<double> checkpoints;
+    for (int e = 0; e <= 60; ++e) checkpoints.push_back(std::round(std::pow(10.0, e / 10.0)));
+    checkpoints.erase(std::unique(checkpoints.begin(), checkpoints.end()), checkpoints.end());
+    const char* ids[] = {"1", "2x", "3x^2", "3/2-x", "2(1-x)"};  // ASCII names for the CSV
+    std::vector<std::vector<double>> errors(5), variances(5);
+    std::vector<mc::SampleMoments> moments(5);
+    mc::CsvWriter curves("pdf,N,estimate,abs_error,running_sample_variance");
+    for (int k = 0; k < 5; ++k) {
+        mc::Pcg32 rng = run.rng(10 + k);
+        const std::vector<double> ys = x_squared_samples(all[k], n, rng);
+        mc::RunningStats stats;
+        std::size_t next = 0;
+        for (int i = 0; i < n; ++i) {
+            stats.add(ys[i]);
+            if (next < checkpoints.size() && checkpoints[next] == i + 1) {
+                errors[k].push_back(std::abs(stats.mean - 1.0 / 3.0));
+                variances[k].push_back(stats.variance());
+                curves.row(ids[k], i + 1, stats.mean, errors[k].back(), variances[k].back());
+                ++next;
+            }
+        }
+        moments[k] = mc::sample_moments(ys);
+    }
+
+    mc::Canvas canvas(1500, 830);
+    canvas.text(20, 34, "Importance sampling: a density shaped like the integrand leaves less variance", 22);
+
+    // (a) The variance of one sample, measured (bars of ±2 s.e.) and exact.
+    mc::Plot a(canvas, {10, 50, 745, 410}, {-0.6, 4.6, "", false, {}, false},
+               {0.0, 0.26, "variance of one sample of x²/p(x)"}, "(a) V[f/p] for ∫x² dx = 1/3, N = 10⁶ each");
+    mc::CsvWriter table("pdf,measured_variance,standard_error,exact_variance");
+    for (int k = 0; k < 5; ++k) {
+        const double x = k, v = moments[k].variance, se = moments[k].variance_standard_error();
+        table.row(ids[k], v, se, all[k].variance);
+        a.text(x, -0.03, "p = " + all[k].name, 15, mc::palette::black, mc::Align::center);
+        if (std::isinf(all[k].variance)) {
+            a.arrow(x, 0.0, x, 0.22, {.color = colors[k], .width = 3.0});
+            a.text(x, 0.235, "∞: no finite value", 15, colors[k], mc::Align::center);
+            continue;
+        }
+        a.bars(std::vector{x}, std::vector{v}, 0.55,
+               {.color = colors[k], .label = k == 0 ? "measured, bars ±2 s.e." : ""});
+        a.line(std::vector{x, x}, std::vector{v - 2 * se, v + 2 * se},
+               {.color = mc::palette::black, .width = 2});
+        a.line(std::vector{x - 0.36, x + 0.36}, std::vector{all[k].variance, all[k].variance},
+               {.color = mc::palette::black, .width = 2, .label = k == 0 ? "exact" : "", .dashed = true});
+        const std::string value = k == 2 ? "0 (every sample 1/3)" : mc::tick_label(v, 1e-4);
+        a.text(x, std::max(v, all[k].variance) + 0.008, value, 14, mc::palette::black, mc::Align::center);
+    }
+    a.finish(mc::Corner::top_left);
+
+    // (b) |F_N - 1/3| of one run each, and sigma / sqrt(N) for the finite ones.
+    mc::Plot b(canvas, {755, 50, 1490, 410},
+               {1, 1e6, "N, samples (dashed: σ/√N; under p = 3x² the error is below 10⁻¹⁶)", true},
+               {1e-8, 3, "|F_N − 1/3|", true}, "(b) the error of one run against N");
+    for (int k = 0; k < 5; ++k) {
+        if (k == 2) continue;  // below 1e-16: off the axis
+        if (!std::isinf(all[k].variance)) {
+            const double sigma = std::sqrt(all[k].variance);
+            b.function([sigma](double m) { return sigma / std::sqrt(m); },
+                       {.color = colors[k], .width = 1.2, .dashed = true}, 1, 1e6);
+        }
+        b.line(checkpoints, errors[k], {.color = colors[k], .width = 2, .label = "p = " + all[k].name});
+    }
+    b.finish(mc::Corner::bottom_left);
+
+    // (c)-(d) The shadow scene under a constant sky, 4 eye rays × 4 directions.
+    const int w = 360, h = 270, m = 4;
+    mc::CsvWriter pixels("method,x,y,irradiance");
+    for (int k = 0; k < 2; ++k) {
+        mc::RenderSettings s = sky_settings(mc::Directions(k), w, h, m);
+        s.seed = run.rng(20).next_u32(), s.shadow_seed = run.rng(21).next_u32(), s.threads = run.threads();
+        const mc::Rendering r = mc::render(scene, camera, s);
+        const int x0 = 40 + k * 440, y0 = 510;
+        canvas.blit(r.image, x0, y0);
+        const std::string name = k == 0 ? "uniform" : "cosine-weighted";
+        canvas.text(x0 + w / 2.0, y0 - 12, std::string(k == 0 ? "(c) " : "(d) ") + name + " directions", 18,
+                    mc::palette::black, mc::Align::center);
+        canvas.text(x0 + w / 2.0, y0 + h + 24,
+                    mc::with_commas(r.rays.shadow) + " directions, " + std::to_string(m) + " per eye ray", 15,
+                    mc::palette::grey, mc::Align::center);
+        if (run.wants_data())
+            for (int y = 0; y < h; ++y)
+                for (int x = 0; x < w; ++x) pixels.row(name, x, y, r.irradiance_at(x, y));
+    }
+
+    // (e) The running sample variance: it settles, except under 2(1 - x).
+    mc::Plot e(canvas, {880, 460, 1490, 820}, {1, 1e6, "N, samples", true},
+               {1e-5, 1e3, "sample variance of N samples", true}, "(e) the running sample variance");
+    for (int k = 0; k < 5; ++k) {
+        if (k == 2) continue;
+        std::vector<double> xs, vs;
+        for (std::size_t i = 1; i < checkpoints.size(); ++i)
+            xs.push_back(checkpoints[i]), vs.push_back(variances[k][i]);
+        if (!std::isinf(all[k].variance))
+            e.hline(all[k].variance, {.color = colors[k], .width = 1.2, .dashed = true});
+        e.line(xs, vs, {.color = colors[k], .width = 2, .label = "p = " + all[k].name});
+    }
+    e.finish(mc::Corner::bottom_right);
+
+    run.save_png(canvas.image(), "ch12_importance_sampling.png");
+    run.save_csv(table, "ch12_variances.csv");
+    run.save_csv(curves, "ch12_convergence.csv");
+    run.save_csv(pixels, "ch12_sky_renders.csv");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) { return mc::run_chapter(argc, argv, {"ch12", "Importance sampling", draw}); }
