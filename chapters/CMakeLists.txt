@@ -17,13 +17,15 @@ foreach(dir IN LISTS chapter_dirs)
 endforeach()
 set(MCBOOK_CHAPTERS "${MCBOOK_CHAPTERS}" PARENT_SCOPE)
 
-# `figures`: run every chapter, which checks it and redraws figures/.
-set(figure_commands "")
+# `figures`: run every chapter, which checks it and redraws figures/. Each
+# chapter is a target of its own, so a parallel build runs them side by side.
+add_custom_target(figures COMMENT "Every chapter checked, figures/ redrawn")
 foreach(target IN LISTS MCBOOK_CHAPTERS)
-  list(APPEND figure_commands COMMAND $<TARGET_FILE:${target}> --no-intro --no-version)
+  add_custom_target(figures-${target}
+    COMMAND $<TARGET_FILE:${target}> --no-intro --no-version
+    WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
+    COMMENT "Checking ${target} and redrawing its figures"
+    VERBATIM)
+  add_dependencies(figures-${target} ${target})
+  add_dependencies(figures figures-${target})
 endforeach()
-add_custom_target(figures ${figure_commands}
-  DEPENDS ${MCBOOK_CHAPTERS}
-  WORKING_DIRECTORY "${CMAKE_SOURCE_DIR}"
-  COMMENT "Checking every chapter and redrawing figures/"
-  VERBATIM)
