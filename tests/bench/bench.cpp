@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -205,11 +206,31 @@ public:
     }
 };
 
-bool same_render_on_1_and_2_threads() {
+// The speedup of 2 threads over 1, from renders timed in alternating pairs,
+// so that a machine whose speed drifts during the run slows both alike: the
+// median of the pairs' ratios. Also whether the two give the same output.
+struct Speedup {
+    double median = 0.0;
+    bool same_output = true;
+};
+Speedup paired_speedup(int pairs) {
     const mc::Scene scene = mc::shadow_scene();
     const mc::Camera camera = mc::shadow_scene_camera();
-    return mc::render(scene, camera, render_settings(16, 1)).irradiance ==
-           mc::render(scene, camera, render_settings(16, 2)).irradiance;
+    auto timed = [&](int threads, std::vector<double>& irradiance) {
+        const auto start = std::chrono::steady_clock::now();
+        irradiance = mc::render(scene, camera, render_settings(64, threads)).irradiance;
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
+    Speedup result;
+    std::vector<double> ratios, one, two;
+    for (int i = 0; i < pairs; ++i) {
+        const double t1 = timed(1, one), t2 = timed(2, two);
+        ratios.push_back(t1 / t2);
+        result.same_output &= one == two;
+    }
+    std::sort(ratios.begin(), ratios.end());
+    result.median = ratios[ratios.size() / 2];
+    return result;
 }
 
 void print_ratio(const char* what, double ratio, double floor) {
@@ -237,12 +258,11 @@ int main(int argc, char** argv) {
                     r.at("pcg32_float") / r.at("mt19937_float"), 4.0);
     if (has("pcg32_float", "rand_float"))
         print_ratio("PCG32 / rand() / (RAND_MAX + 1.0)", r.at("pcg32_float") / r.at("rand_float"), 0.0);
-    const char* one = "render/M:64/threads:1/real_time";
-    const char* two = "render/M:64/threads:2/real_time";
-    if (has(one, two)) {
-        print_ratio("render, 2 threads / 1 thread (shadow rays/s)", r.at(two) / r.at(one), 1.8);
+    if (r.count("render/M:64/threads:1/real_time")) {
+        const Speedup speedup = paired_speedup(5);
+        print_ratio("render, 2 threads / 1 thread (5 paired renders)", speedup.median, 1.8);
         std::printf("  %-48s %s\n", "render, 1 and 2 threads give the same output",
-                    same_render_on_1_and_2_threads() ? "yes" : "NO");
+                    speedup.same_output ? "yes" : "NO");
     }
     // Time against shadow rays per eye ray, on 2 threads: a straight line
     // t = a + b M through M = 1 and 64, and how far M = 4 and 16 fall from it.
