@@ -73,24 +73,32 @@ inline double polygon_solid_angle(std::span<const dvec3> vertices, const dvec3& 
 }
 
 // ANCHOR: irradiance-sample
-// One sample of the irradiance at x (surface normal n): a point y chosen
-// uniformly on the light, and L V(x,y) cos(theta) cos(theta') / (|x-y|^2 p_A(y)).
-// The shadow ray is traced only when both cosines are positive; otherwise
-// the sample is 0 whatever lies between.
-inline double irradiance_sample(const Scene& scene, const dvec3& x, const dvec3& n, Pcg32& rng,
-                                RayCount& rays) {
-    const double u1 = uniform_double(rng);
-    const double u2 = uniform_double(rng);
-    const dvec3 y = sample_rectangle(scene.light, u1, u2);
+// What a sample from the point y of the light is worth if nothing is in the
+// way: L cos(theta) cos(theta') / (|x-y|^2 p_A(y)). It costs no ray. It is 0
+// when y is behind the horizon of x or x behind the light, where the sample
+// is 0 whatever lies between.
+inline double unoccluded_contribution(const Scene& scene, const dvec3& x, const dvec3& n, const dvec3& y) {
     const dvec3 d = y - x;
     const double distance2 = glm::dot(d, d);
     const dvec3 w = d / std::sqrt(distance2);
     const double cos_theta = glm::dot(n, w);
     const double cos_light = -glm::dot(scene.light.normal(), w);  // the light emits from its front
     if (cos_theta <= 0.0 || cos_light <= 0.0) return 0.0;
-    ++rays.shadow;
-    if (!visible(scene, x, y)) return 0.0;
     return scene.radiance * cos_theta * cos_light / (distance2 * rectangle_pdf(scene.light));
+}
+
+// One sample of the irradiance at x (surface normal n): a point y chosen
+// uniformly on the light, and V(x,y) times its unoccluded contribution. The
+// shadow ray is traced only where that contribution is not 0.
+inline double irradiance_sample(const Scene& scene, const dvec3& x, const dvec3& n, Pcg32& rng,
+                                RayCount& rays) {
+    const double u1 = uniform_double(rng);
+    const double u2 = uniform_double(rng);
+    const dvec3 y = sample_rectangle(scene.light, u1, u2);
+    const double c = unoccluded_contribution(scene, x, n, y);
+    if (c == 0.0) return 0.0;
+    ++rays.shadow;
+    return visible(scene, x, y) ? c : 0.0;
 }
 
 // E(x) estimated from `shadow_rays` samples: their mean.

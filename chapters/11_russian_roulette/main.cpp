@@ -30,23 +30,6 @@ const mc::Scene scene = mc::shadow_scene();
 const mc::Camera camera = mc::shadow_scene_camera();
 const dvec3 up(0.0, 0.0, 1.0);
 constexpr int width = 360, height = 270;  // chapter 0's view
-const dvec3 light_normal = scene.light.normal();
-const double light_pdf = mc::rectangle_pdf(scene.light);
-
-// ANCHOR: contribution
-// What a sample from the point y of the light is worth if nothing is in the
-// way: c = L cos(theta) cos(theta') / (|x-y|^2 p_A(y)), everything in
-// mc::irradiance_sample but the visibility. It costs no ray. 0 behind the
-// horizon of x or behind the light, where no ray is traced anyway.
-double contribution(const dvec3& x, const dvec3& n, const dvec3& y) {
-    const dvec3 d = y - x;
-    const double distance2 = glm::dot(d, d);
-    const dvec3 w = d / std::sqrt(distance2);
-    const double cos_theta = glm::dot(n, w), cos_light = -glm::dot(light_normal, w);
-    if (cos_theta <= 0.0 || cos_light <= 0.0) return 0.0;
-    return scene.radiance * cos_theta * cos_light / (distance2 * light_pdf);
-}
-// ANCHOR_END: contribution
 
 // ANCHOR: roulette
 // A roulette policy: the probability 1 - q that a sample of contribution c
@@ -65,7 +48,7 @@ double roulette_sample(const dvec3& x, const dvec3& n, const Roulette& roulette,
                        mc::RayCount& rays) {
     const double u1 = mc::uniform_double(rng), u2 = mc::uniform_double(rng);
     const dvec3 y = mc::sample_rectangle(scene.light, u1, u2);
-    const double c = contribution(x, n, y);
+    const double c = mc::unoccluded_contribution(scene, x, n, y);
     if (c == 0.0) return 0.0;
     const double survival = roulette.survival(c);
     if (mc::uniform_double(rng) >= survival) return 0.0;  // skipped
@@ -80,7 +63,7 @@ double roulette_sample_unweighted(const dvec3& x, const dvec3& n, const Roulette
                                   mc::RayCount& rays) {
     const double u1 = mc::uniform_double(rng), u2 = mc::uniform_double(rng);
     const dvec3 y = mc::sample_rectangle(scene.light, u1, u2);
-    const double c = contribution(x, n, y);
+    const double c = mc::unoccluded_contribution(scene, x, n, y);
     if (c == 0.0 || mc::uniform_double(rng) >= roulette.survival(c)) return 0.0;
     ++rays.shadow;
     return mc::visible(scene, x, y) ? c : 0.0;
@@ -122,7 +105,8 @@ std::vector<Cell> light_cells(const dvec3& x, const dvec3& n, int cells) {
         for (int i = 0; i < cells; ++i)
             for (int j = 0; j < cells; ++j) {
                 const dvec3 y(a.x + (i + 0.5) * hx, a.y + (j + 0.5) * hy, l0.z);
-                out.push_back({contribution(x, n, y), hx * hy / scene.light.area(), hidden});
+                out.push_back(
+                    {mc::unoccluded_contribution(scene, x, n, y), hx * hy / scene.light.area(), hidden});
             }
     };
     grid(l0, l1, false);
