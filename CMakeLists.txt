@@ -24,7 +24,6 @@ if(MCBOOK_SANITIZE)
   target_compile_options(mcbook_flags INTERFACE -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   target_link_options(mcbook_flags INTERFACE -fsanitize=address,undefined)
 endif()
-target_compile_definitions(mcbook_flags INTERFACE MCBOOK_EXERCISES=$<BOOL:${MCBOOK_EXERCISES}>)
 
 include(tests/cmake/dependencies.cmake)
 

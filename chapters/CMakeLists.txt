@@ -11,11 +11,34 @@ foreach(dir IN LISTS chapter_dirs)
   set(target ch${number})
   add_executable(${target} ${dir}/main.cpp)
   target_link_libraries(${target} PRIVATE mc_chapter)
+  target_compile_definitions(${target} PRIVATE MCBOOK_EXERCISES=$<BOOL:${MCBOOK_EXERCISES}>)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/chapters")
   mcbook_add_doctests(${target} LABEL ${target})
   list(APPEND MCBOOK_CHAPTERS ${target})
+  if(NOT MCBOOK_EXERCISES)
+    # The same chapter with its exercise stubs, for the exercise-check target.
+    add_executable(${target}-exercises EXCLUDE_FROM_ALL ${dir}/main.cpp)
+    target_link_libraries(${target}-exercises PRIVATE mc_chapter)
+    target_compile_definitions(${target}-exercises PRIVATE MCBOOK_EXERCISES=1)
+    target_compile_options(${target}-exercises PRIVATE -O1)  # its tests need no more speed
+    set_target_properties(${target}-exercises PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/chapters")
+    list(APPEND exercise_programs $<TARGET_FILE:${target}-exercises>)
+    list(APPEND exercise_targets ${target}-exercises)
+  endif()
 endforeach()
 set(MCBOOK_CHAPTERS "${MCBOOK_CHAPTERS}" PARENT_SCOPE)
+
+# `exercise-check`: every chapter built again with its exercise stubs, in this
+# build tree; every exercise test must fail on its stub and every other test
+# pass. (The `exercises` preset is the tree to work on the exercises in.)
+if(NOT MCBOOK_EXERCISES)
+  list(JOIN exercise_programs "|" exercise_list)
+  add_custom_target(exercise-check
+    COMMAND "${CMAKE_COMMAND}" -D "PROGRAMS=${exercise_list}" -P "${CMAKE_SOURCE_DIR}/tests/cmake/exercise_check.cmake"
+    COMMENT "Exercise mode: every exercise test fails on its stub, every other test passes"
+    VERBATIM)
+  add_dependencies(exercise-check ${exercise_targets})
+endif()
 
 # `figures`: run every chapter, which checks it and redraws figures/. Each
 # chapter is a target of its own, so a parallel build runs them side by side.
