@@ -1,6 +1,5 @@
 # The library the chapters share.
 add_library(mc STATIC
-  stb.cpp
   image.cpp
   font.cpp
   plot.cpp
@@ -10,6 +9,11 @@ add_library(mc STATIC
   render.cpp
 )
 target_include_directories(mc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# stb's implementation is compiled without the project's warnings and
+# sanitizers, like doctest's below: the checks are for the project's code.
+add_library(mc_stb OBJECT stb.cpp)
+target_include_directories(mc_stb SYSTEM PRIVATE ${MCBOOK_STB_INCLUDE_DIR})
+target_link_libraries(mc PRIVATE mc_stb)
 target_include_directories(mc SYSTEM PRIVATE ${MCBOOK_STB_INCLUDE_DIR})
 find_package(Threads REQUIRED)
 target_link_libraries(mc PUBLIC glm::glm Threads::Threads mcbook_flags)
@@ -17,7 +21,7 @@ target_compile_definitions(mc PRIVATE MCBOOK_FONT="${MCBOOK_FONT}")
 
 # doctest's implementation, shared by the chapters and the unit tests.
 add_library(mc_doctest STATIC doctest.cpp)
-target_link_libraries(mc_doctest PUBLIC doctest::doctest mcbook_flags)
+target_link_libraries(mc_doctest PUBLIC doctest::doctest)
 
 # The chapter runner: the main logic every chapter shares.
 add_library(mc_chapter STATIC chapter.cpp)
