@@ -1,7 +1,8 @@
 #pragma once
 // Direct lighting by area sampling (chapter 7): the irradiance at a point
 // from the scene's light, estimated from points chosen uniformly on it,
-//   E(x) = integral over the light of L V(x,y) cos(theta) cos(theta') / |x-y|^2 dA(y).
+//   E(x) = integral over the light of L V(x,y) cos(theta) cos(theta') / |x-y|^2 dA(y),
+// and (chapter 9 on) from directions, E(x) = integral of L_i(x,w) cos(theta) dw.
 #include <cmath>
 #include <cstdint>
 #include <functional>
