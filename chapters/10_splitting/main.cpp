@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 #include <utility>
 #include <vector>
@@ -379,9 +380,10 @@ TEST_SUITE("exercise") {
 // The figure: (a) efficiency against M at the edge, measured and predicted;
 // (b), (c) the equal-cost renders 4 x 31 and 64 x 1, cut from chapter 7's view.
 
-std::string fixed(double value, int decimals) {
-    std::string s = std::to_string(value);
-    return s.substr(0, s.find('.') + (decimals > 0 ? decimals + 1 : 0));
+std::string fixed(double value, int decimals) {  // rounded, as printf rounds
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*f", decimals, value);
+    return text;
 }
 
 void draw(mc::ChapterRun& run) {
