@@ -31,6 +31,7 @@ constexpr double pi = std::numbers::pi;
 const mc::Scene scene = mc::shadow_scene();
 const mc::Camera camera = mc::shadow_scene_camera();
 const dvec3 up(0.0, 0.0, 1.0);
+const mc::Frame up_frame = mc::frame_about(up);
 
 // ANCHOR: disk-light
 // A disk light of radius r and radiance L, parallel to the floor at height h
@@ -51,13 +52,13 @@ double disk_incident_radiance(const DiskLight& d, const dvec3& w) {
 
 // ANCHOR: direction-sample
 // One sample of E(x) from a direction (common/direct_lighting.h), in the
-// frame of the normal n. `incident` is L_i(x, .). Every direction is traced,
-// whether it reaches the light or not: one ray each.
+// frame of the normal at x. `incident` is L_i(x, .). Every direction is
+// traced, whether it reaches the light or not: one ray each.
 template <class Radiance>
-double direction_sample(Radiance incident, const dvec3& n, mc::Directions d, mc::Pcg32& rng,
+double direction_sample(Radiance incident, const mc::Frame& frame, mc::Directions d, mc::Pcg32& rng,
                         mc::RayCount& rays) {
     ++rays.shadow;
-    return mc::hemisphere_sample(incident, mc::frame_about(n), d, rng);
+    return mc::hemisphere_sample(incident, frame, d, rng);
 }
 
 // The renderer's hook: E(x) in the shadow scene from `samples` directions.
@@ -65,8 +66,9 @@ mc::IrradianceEstimator directional_estimator(mc::Directions d) {
     return [d](const mc::Scene& s, const dvec3& x, const dvec3& n, int samples, mc::Pcg32& rng,
                mc::RayCount& rays) {
         const auto incident = [&](const dvec3& w) { return mc::incident_radiance(s, x, w); };
+        const mc::Frame frame = mc::frame_about(n);
         double sum = 0.0;
-        for (int j = 0; j < samples; ++j) sum += direction_sample(incident, n, d, rng, rays);
+        for (int j = 0; j < samples; ++j) sum += direction_sample(incident, frame, d, rng, rays);
         return sum / samples;
     };
 }
@@ -115,8 +117,9 @@ const std::string method_names[] = {"uniform directions", "cosine-weighted direc
 double disk_sample(const DiskLight& d, Method m, mc::Pcg32& rng, mc::RayCount& rays) {
     if (m == Method::area) return disk_area_sample(d, rng, rays);
     const auto incident = [&](const dvec3& w) { return disk_incident_radiance(d, w); };
-    return direction_sample(
-        incident, up, m == Method::uniform ? mc::Directions::uniform : mc::Directions::cosine, rng, rays);
+    return direction_sample(incident, up_frame,
+                            m == Method::uniform ? mc::Directions::uniform : mc::Directions::cosine, rng,
+                            rays);
 }
 
 // ANCHOR: efficiency
@@ -317,7 +320,8 @@ TEST_CASE("the fraction of directions that reach the light is its share of the h
     mc::RayCount rays;
     for (const mc::Directions d : {mc::Directions::uniform, mc::Directions::cosine}) {
         const auto incident = [&](const dvec3& w) { return mc::incident_radiance(scene, lit_point, w); };
-        for (int i = 0; i < n; ++i) scene_hits[int(d)] += direction_sample(incident, up, d, rng, rays) > 0.0;
+        for (int i = 0; i < n; ++i)
+            scene_hits[int(d)] += direction_sample(incident, up_frame, d, rng, rays) > 0.0;
     }
     const mc::TestReport su = mc::binomial_test(scene_hits[0], n, omega / (2 * pi), family_level());
     const mc::TestReport sc = mc::binomial_test(scene_hits[1], n, projected / pi, family_level());
