@@ -1,6 +1,8 @@
 # One small program per chapter: chapters/NN_slug/main.cpp builds target chNN.
 # Each runs its doctest assertions, then redraws its figures into figures/.
 set(MCBOOK_CHAPTERS "")
+set(exercise_programs "")
+set(exercise_targets "")
 file(GLOB chapter_dirs LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}" "[0-9][0-9]_*")
 list(SORT chapter_dirs)
 foreach(dir IN LISTS chapter_dirs)
